@@ -19,7 +19,7 @@
 #include "dist/mpi_evolve.h"
 #include "dist/mpi_session.h"
 #include "gp/evolution.h"
-#include "gp/sexpr.h"
+#include "io/best_file.h"
 #include "io/checkpoint.h"
 #include "io/config_reader.h"
 #include "io/experiment_factory.h"
@@ -88,13 +88,6 @@ volatile std::sig_atomic_t g_interrupted = 0;
 extern "C" void OnInterrupt(int) {
   g_interrupted = 1;
   std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C kills at once
-}
-
-std::string BestText(const gp::Individual& best, const gp::PrimitiveSet& primitives,
-                     tasks::Experiment& experiment, int generation) {
-  return fmt::format("; evoball best individual after generation {}: fitness {}; {}\n{}\n",
-                     generation, best.fitness, experiment.Summary(best),
-                     gp::ToSexpr(best, primitives));
 }
 
 int RunEvolve(const EvolveOptions& o, const std::vector<std::string>& argv) {
@@ -192,7 +185,7 @@ int RunEvolve(const EvolveOptions& o, const std::vector<std::string>& argv) {
       ++session_generations;
       folder->WriteStats(evolution.Stats());
       folder->Write(io::kBestFile,
-                    BestText(evolution.Best(), *primitives, *experiment, evolution.generation()),
+                    io::BestFileText(evolution.Best(), *experiment, evolution.generation()),
                     io::Durability::kRename);
       if (evolution.generation() % run.checkpoint_every == 0 || evolution.Done()) {
         folder->Write(io::kCheckpointFile, io::EncodeCheckpoint(evolution.generation(), config_text,
@@ -223,7 +216,7 @@ int RunEvolve(const EvolveOptions& o, const std::vector<std::string>& argv) {
     }
     folder->WriteStats(evolution.Stats());
     folder->Write(io::kBestFile,
-                  BestText(evolution.Best(), *primitives, *experiment, evolution.generation()));
+                  io::BestFileText(evolution.Best(), *experiment, evolution.generation()));
     const bool interrupted = g_interrupted != 0;
     if (!interrupted) {
       for (const auto& [name, content] : experiment->BestArtifacts(evolution.Best(), run.seed))

@@ -14,6 +14,7 @@
 #include "core/thread_pool.h"
 #include "gp/evolution.h"
 #include "gp/sexpr.h"
+#include "io/best_file.h"
 #include "io/checkpoint.h"
 #include "io/config_reader.h"
 #include "io/experiment_factory.h"
@@ -292,10 +293,7 @@ int RunMpiEvolve(MpiSession& session, const MpiEvolveOptions& options) {
       gp::Individual b = DecodeIndividuals(bests[r], ps).at(0);
       if (!have || b.fitness > best.fitness) best = std::move(b), have = true;
     }
-    // the same format as plain evolve's best.sexpr: a comment line, then the individual.
-    folder->Write(io::kBestFile,
-                  fmt::format("; evoball best individual after generation {}: fitness {}; {}\n{}\n",
-                              g, best.fitness, experiment->Summary(best), gp::ToSexpr(best, ps)));
+    folder->Write(io::kBestFile, io::BestFileText(best, *experiment, g));
     folder->Write(io::kCheckpointFile,
                   fmt::format("{} ranks={} generation={}\n", kManifestMagic, ranks, g));
     // older island states are no longer referenced by the manifest.
