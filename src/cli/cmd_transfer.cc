@@ -39,6 +39,9 @@ struct TransferOptions {
   std::string lut_ball_model;
   bool no_ir_noise = false;
   bool no_odometry_noise = false;
+  bool no_blur = false;
+  bool no_iris = false;
+  bool no_camera_noise = false;
   bool force = false;
 };
 
@@ -47,7 +50,20 @@ struct Side {
   std::unique_ptr<tasks::RobotExperiment> experiment;
   std::uint64_t seed = 1;
   std::vector<std::string> sets;
+  std::string sensors = "tables";  // sensors.source
 };
+
+// the ablation flags that are on, as they appear on the command line.
+std::vector<std::string> Ablations(const TransferOptions& o) {
+  std::vector<std::string> a;
+  if (!o.lut_ball_model.empty()) a.push_back("--lut-ball-model " + o.lut_ball_model);
+  if (o.no_ir_noise) a.push_back("--no-ir-noise");
+  if (o.no_odometry_noise) a.push_back("--no-odometry-noise");
+  if (o.no_blur) a.push_back("--no-blur");
+  if (o.no_iris) a.push_back("--no-iris");
+  if (o.no_camera_noise) a.push_back("--no-camera-noise");
+  return a;
+}
 
 Side MakeSide(const TransferOptions& o, const std::string& backend,
               const std::vector<std::string>& side_sets) {
@@ -59,8 +75,19 @@ Side MakeSide(const TransferOptions& o, const std::string& backend,
     if (o.no_ir_noise) side.sets.push_back("lut.ir_noise=false");
     if (o.no_odometry_noise) side.sets.push_back("lut.odometry_noise=false");
   }
+  // the camera ablations act wherever frames are rendered (`sensors.source: live`).
+  if (o.no_blur) side.sets.push_back("camera.blur.enabled=false");
+  if (o.no_iris) side.sets.push_back("camera.iris.enabled=false");
+  if (o.no_camera_noise) {
+    side.sets.push_back("camera.noise.temporal_sd=0");
+    side.sets.push_back("camera.noise.prnu_sd=0");
+  }
   side.sets.insert(side.sets.end(), side_sets.begin(), side_sets.end());
   io::ConfigReader root = io::LoadResolvedConfig(o.config, side.sets, o.seed);
+  if (root.Has("sensors")) {
+    io::ConfigReader s = root.Child("sensors");
+    if (s.Has("source")) s.Read("source", &side.sensors);
+  }
   side.experiment = io::MakeRobotExperimentWith(root, backend);
   side.seed = io::ReadRunConfig(root).seed;
   root.Finish();
@@ -104,15 +131,19 @@ int RunTransfer(const TransferOptions& o, const std::string& command) {
   if (io::InspectPath(out) == io::PathState::kNonEmptyDirectory && !o.force)
     throw InputError("--out", 0, "", "'" + out + "' exists and is not empty (use --force)");
 
+  // the same backend on both sides (e.g. bullet with blur against bullet without): label them.
+  const bool same = o.from == o.to;
+  const std::string from_label = same ? o.from + "-from" : o.from;
+  const std::string to_label = same ? o.to + "-to" : o.to;
   std::vector<tasks::ControllerTransfer> transfers;
   for (const std::string& controller : o.controllers) {
     tasks::ControllerTransfer t;
     t.controller = controller;
-    t.from = Run(from, o.from, controller);
-    t.to = Run(to, o.to, controller);
+    t.from = Run(from, from_label, controller);
+    t.to = Run(to, to_label, controller);
     tasks::AnalyseTransfer(config.kind.task, config.world, config.world.robot.control_step_s, &t);
     fmt::print(stderr, "transfer: {}: {} {:.1f} +- {:.1f}, {} {:.1f} +- {:.1f}, Welch p {:.3g}\n",
-               controller, o.from, t.from.mean, t.from.sd, o.to, t.to.mean, t.to.sd, t.p);
+               controller, from_label, t.from.mean, t.from.sd, to_label, t.to.mean, t.to.sd, t.p);
     transfers.push_back(std::move(t));
   }
   const tasks::Sim2Real sim2real = tasks::Sim2RealCorrelation(transfers);
@@ -123,7 +154,7 @@ int RunTransfer(const TransferOptions& o, const std::string& command) {
     for (const tasks::BackendRun* run : {&t.from, &t.to}) {
       io::TrajectoryMeta meta;
       meta.task = config.kind.name;
-      meta.backend = run->backend;
+      meta.backend = run == &t.from ? o.from : o.to;
       meta.controller = t.controller;
       meta.seed = from.seed;
       meta.steps = config.task.fitness.steps;
@@ -143,6 +174,9 @@ int RunTransfer(const TransferOptions& o, const std::string& command) {
   info.seed = from.seed;
   info.from_sets = from.sets;
   info.to_sets = to.sets;
+  info.ablations = Ablations(o);
+  info.from_sensors = from.sensors;
+  info.to_sensors = to.sensors;
   const std::string summary =
       io::FormatTransferSummary(transfers, config.kind.task, sim2real, info);
   io::WriteFileAtomic(out + "/summary.md", summary);
@@ -182,6 +216,13 @@ EVOBALL_REGISTER_COMMAND(40, [](CLI::App& app, int* exit_status) {
       ->check(CLI::IsMember({"box", "ball", "impossiball"}));
   sub->add_flag("--no-ir-noise", o->no_ir_noise, "Ablation: no IR noise in lut");
   sub->add_flag("--no-odometry-noise", o->no_odometry_noise, "Ablation: no odometry noise in lut");
+  sub->add_flag("--no-blur", o->no_blur,
+                "Ablation: no motion blur (camera.blur.enabled=false: a still frame at each "
+                "step's end) where frames are rendered");
+  sub->add_flag("--no-iris", o->no_iris,
+                "Ablation: fixed integration time (camera.iris.enabled=false)");
+  sub->add_flag("--no-camera-noise", o->no_camera_noise,
+                "Ablation: no camera noise (camera.noise.temporal_sd=0, prnu_sd=0)");
   sub->final_callback([o, exit_status] {
     std::string command = "evoball transfer";
     for (const auto& c : o->controllers) command += " " + c;
@@ -191,9 +232,7 @@ EVOBALL_REGISTER_COMMAND(40, [](CLI::App& app, int* exit_status) {
     for (const auto& s : o->sets) command += " --set " + s;
     for (const auto& s : o->from_sets) command += " --set-from " + s;
     for (const auto& s : o->to_sets) command += " --set-to " + s;
-    if (!o->lut_ball_model.empty()) command += " --lut-ball-model " + o->lut_ball_model;
-    if (o->no_ir_noise) command += " --no-ir-noise";
-    if (o->no_odometry_noise) command += " --no-odometry-noise";
+    for (const auto& a : Ablations(*o)) command += " " + a;
     *exit_status = RunTransfer(*o, command);
   });
 });

@@ -10,6 +10,8 @@
 #include "io/files.h"
 #include "io/gp_config.h"
 #include "io/lut_config.h"
+#include "io/render_config.h"
+#include "io/sensor_source_config.h"
 #include "io/sensor_tables.h"
 #include "io/trajectory.h"
 #include "io/world_config.h"
@@ -88,6 +90,14 @@ BackendSetup ReadBackendSetup(ConfigReader& root, const std::string& backend_ove
     ConfigReader w = root.Child("world");
     setup.world = ReadWorldParams(w);
   }
+  // the camera's optics (into world.robot) and sensor; rendered only with `sensors: live`.
+  render::CameraParams camera;
+  {
+    ConfigReader c = root.Child("camera");
+    ReadCameraConfig(c, &camera, &setup.world.robot);
+  }
+  ConfigReader sensors_section = root.Child("sensors");
+  const SensorSourceConfig sensors = ReadSensorSourceConfig(sensors_section);
   TablePaths tables;
   if (root.Has("tables")) {
     ConfigReader t = root.Child("tables");
@@ -104,7 +114,9 @@ BackendSetup ReadBackendSetup(ConfigReader& root, const std::string& backend_ove
   const sim::BulletParams bullet = ReadBulletParams(bullet_section);
   setup.model = MakeRobotModel(
       setup.world, tables,
-      world::MakeCharacterisedSensorFactory(LoadSensorCharacterisation(sensor_paths)));
+      sensors.live()
+          ? MakeLiveSensorFactoryFromConfig(sensors, camera, setup.world, sensors_section)
+          : world::MakeCharacterisedSensorFactory(LoadSensorCharacterisation(sensor_paths)));
   auto model = setup.model;
   if (setup.name == "lut")
     setup.factory = [lut, model] { return sim::MakeLutBackend(lut, model); };

@@ -2,7 +2,8 @@
 /// @file Reads the task part of a robot-experiment config (docs/experiments.md): `trials:`
 /// (starts, repeats, steps T, combination), `fitness:` (tau_m, sectors, ...), `children:`
 /// (primitive files of a hierarchical experiment), and builds the experiment with its backend
-/// (`backend: lut|bullet`, `world:`, `lut:`, `bullet:`). Errors name file, line and key.
+/// (`backend: lut|bullet`, `world:`, `camera:`, `sensors:`, `lut:`, `bullet:`). Errors name file,
+/// line and key.
 
 #include <memory>
 #include <optional>
@@ -38,7 +39,8 @@ struct BackendSetup {
   tasks::BackendFactory factory;                   ///< one backend per call
 };
 
-/// Reads `backend:` (lut|bullet; backend_override wins when not empty), `world:`, `lut:` and
+/// Reads `backend:` (lut|bullet; backend_override wins when not empty), `world:`, `camera:`,
+/// `sensors:` (tables or live rendered sensors, io/sensor_source_config.h), `lut:` and
 /// `bullet:` and builds the factory.
 BackendSetup ReadBackendSetup(ConfigReader& root, const std::string& backend_override = "");
 

@@ -32,6 +32,13 @@ double MedianOf(const tasks::BackendRun& run, F metric) {
   return v.empty() ? std::nan("") : Median(v);
 }
 
+std::string SensorsText(const std::string& source) {
+  if (source == "live") return "live (rendered camera frames, trained sensors)";
+  return "from characterisation tables";
+}
+
+int VisibleSteps(const tasks::Confusion& c) { return c.true_positive + c.false_negative; }
+
 int Successes(tasks::Task task, const tasks::BackendRun& run) {
   int n = 0;
   for (const auto& r : run.records) n += tasks::Succeeded(task, r.outcome);
@@ -94,7 +101,9 @@ std::string FormatTransferControllersCsv(const std::vector<tasks::ControllerTran
       "controller,from,to,trials,from_mean,from_sd,to_mean,to_sd,t,df,p,hedges_g,from_success,"
       "to_success,from_ball_detector_accuracy,to_ball_detector_accuracy,"
       "from_goal_detector_accuracy,to_goal_detector_accuracy,from_goal_miss_rate,"
-      "to_goal_miss_rate";
+      "to_goal_miss_rate,from_goal_miss_rate_turning,to_goal_miss_rate_turning,"
+      "from_goal_miss_rate_steady,to_goal_miss_rate_steady,from_turning_goal_steps,"
+      "to_turning_goal_steps";
   if (!transfers.empty())
     for (const auto& [label, v] : TaskMetrics(task, transfers.front().from)) {
       (void)v;
@@ -112,6 +121,11 @@ std::string FormatTransferControllersCsv(const std::vector<tasks::ControllerTran
                        Num(t.from.sensors.ball.Accuracy()), Num(t.to.sensors.ball.Accuracy()),
                        Num(t.from.sensors.goal.Accuracy()), Num(t.to.sensors.goal.Accuracy()),
                        Num(t.from.sensors.goal.MissRate()), Num(t.to.sensors.goal.MissRate()));
+    out += fmt::format(
+        ",{},{},{},{},{},{}", Num(t.from.sensors.goal_turning.MissRate()),
+        Num(t.to.sensors.goal_turning.MissRate()), Num(t.from.sensors.goal_steady.MissRate()),
+        Num(t.to.sensors.goal_steady.MissRate()), VisibleSteps(t.from.sensors.goal_turning),
+        VisibleSteps(t.to.sensors.goal_turning));
     const auto a = TaskMetrics(task, t.from), b = TaskMetrics(task, t.to);
     for (std::size_t i = 0; i < a.size(); ++i)
       out += "," + Num(a[i].second) + "," + Num(b[i].second);
@@ -133,8 +147,14 @@ std::string FormatTransferSummary(const std::vector<tasks::ControllerTransfer>& 
     for (const auto& x : s) out += (out.empty() ? "" : ", ") + ("`" + x + "`");
     return out.empty() ? std::string("none") : out;
   };
-  md += fmt::format("- overrides: {} {}; {} {}\n\n", from, sets(info.from_sets), to,
+  md += fmt::format("- overrides: {} {}; {} {}\n", from, sets(info.from_sets), to,
                     sets(info.to_sets));
+  md += fmt::format("- virtual sensors: {} {}; {} {}\n", from, SensorsText(info.from_sensors), to,
+                    SensorsText(info.to_sensors));
+  std::string ablations;
+  for (const auto& a : info.ablations)
+    ablations += (ablations.empty() ? "" : ", ") + ("`" + a + "`");
+  md += fmt::format("- ablations: {}\n\n", ablations.empty() ? std::string("none") : ablations);
   md += fmt::format(
       "| controller | trials | fitness in {} | fitness in {} | Welch p | Hedges g | "
       "success {} | success {} |",
@@ -159,19 +179,25 @@ std::string FormatTransferSummary(const std::vector<tasks::ControllerTransfer>& 
       md += fmt::format(" {} / {} |", Fixed(a[i].second), Fixed(b[i].second));
     md += "\n";
   }
-  md +=
+  md += fmt::format(
       "\nVirtual-sensor agreement with geometric ground truth along the trajectories "
-      "(proportion correct; goal misses = share of goal-visible steps with no detection):\n\n";
+      "(proportion correct; goal misses = share of goal-visible steps with no detection; "
+      "turning = steps turning at {:.0f} deg/s or more, with the number of goal-visible such "
+      "steps):\n\n",
+      tasks::kTurningRateRadPerS * 180.0 / 3.141592653589793);
   md += fmt::format(
       "| controller | ball detector {} | ball detector {} | goal detector {} | goal "
-      "detector {} | goal misses {} | goal misses {} |\n|---|---|---|---|---|---|---|\n",
-      from, to, from, to, from, to);
+      "detector {} | goal misses {} | goal misses {} | goal misses turning {} | goal misses "
+      "turning {} |\n|---|---|---|---|---|---|---|---|---|\n",
+      from, to, from, to, from, to, from, to);
   for (const auto& t : transfers)
     md += fmt::format(
-        "| `{}` | {} | {} | {} | {} | {} | {} |\n", t.controller,
+        "| `{}` | {} | {} | {} | {} | {} | {} | {} ({}) | {} ({}) |\n", t.controller,
         Fixed(t.from.sensors.ball.Accuracy(), 3), Fixed(t.to.sensors.ball.Accuracy(), 3),
         Fixed(t.from.sensors.goal.Accuracy(), 3), Fixed(t.to.sensors.goal.Accuracy(), 3),
-        Fixed(t.from.sensors.goal.MissRate(), 3), Fixed(t.to.sensors.goal.MissRate(), 3));
+        Fixed(t.from.sensors.goal.MissRate(), 3), Fixed(t.to.sensors.goal.MissRate(), 3),
+        Fixed(t.from.sensors.goal_turning.MissRate(), 3), VisibleSteps(t.from.sensors.goal_turning),
+        Fixed(t.to.sensors.goal_turning.MissRate(), 3), VisibleSteps(t.to.sensors.goal_turning));
   md +=
       fmt::format("\nSim2Real correlation of mean fitness over {} controllers: r = {}, p = {}{}\n",
                   sim2real.n, Fixed(sim2real.r, 3), Fixed(sim2real.p, 3),

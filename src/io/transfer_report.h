@@ -12,12 +12,15 @@ namespace evoball::io {
 
 /// What the study was (printed at the top of the summary).
 struct TransferStudyInfo {
-  std::string config;                  ///< the experiment config
-  std::string task;                    ///< its task name
-  std::string command;                 ///< the command line that made it
-  std::uint64_t seed = 0;              ///< run seed
-  std::vector<std::string> from_sets;  ///< overrides applied to the `from` backend
-  std::vector<std::string> to_sets;    ///< overrides applied to the `to` backend
+  std::string config;                   ///< the experiment config
+  std::string task;                     ///< its task name
+  std::string command;                  ///< the command line that made it
+  std::uint64_t seed = 0;               ///< run seed
+  std::vector<std::string> from_sets;   ///< overrides applied to the `from` backend
+  std::vector<std::string> to_sets;     ///< overrides applied to the `to` backend
+  std::vector<std::string> ablations;   ///< ablation flags that were on (e.g. "--no-blur")
+  std::string from_sensors = "tables";  ///< the `from` backend's sensors.source (tables, live)
+  std::string to_sensors = "tables";    ///< the `to` backend's sensors.source
 };
 
 /// trials.csv: one row per controller, backend and trial with fitness, verdict and behaviour.

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "core/statistics.h"
+#include "core/types.h"
 #include "world/visibility.h"
 
 namespace evoball::tasks {
@@ -31,14 +32,21 @@ double Confusion::MissRate() const {
 }
 
 SensorAgreement MeasureSensorAgreement(const std::vector<TrialRecord>& records,
-                                       const world::WorldParams& world) {
+                                       const world::WorldParams& world, double control_step_s) {
   SensorAgreement a;
+  const double turn_per_step = kTurningRateRadPerS * control_step_s;
   for (const TrialRecord& r : records) {
     // point 0 is the initial state: its readings were taken before any step, like the others.
-    for (const TrajectoryPoint& p : r.points) {
+    for (std::size_t i = 0; i < r.points.size(); ++i) {
+      const TrajectoryPoint& p = r.points[i];
       const world::CameraView view = world::ComputeView(world, p.robot, &p.ball);
+      const bool goal_fired = p.sensors.goal_detector > 0.5;
       Count(p.sensors.ball_detector > 0.5, view.ball.visible(), &a.ball);
-      Count(p.sensors.goal_detector > 0.5, view.goal.visible(), &a.goal);
+      Count(goal_fired, view.goal.visible(), &a.goal);
+      const bool turning =
+          i > 0 &&
+          std::abs(WrapAngle(p.robot.theta - r.points[i - 1].robot.theta)) >= turn_per_step;
+      Count(goal_fired, view.goal.visible(), turning ? &a.goal_turning : &a.goal_steady);
     }
   }
   return a;
@@ -60,7 +68,7 @@ void AnalyseTransfer(Task task, const world::WorldParams& world, double control_
       outcomes.push_back(r.outcome);
     }
     run->verdicts = Judge(task, outcomes);
-    run->sensors = MeasureSensorAgreement(run->records, world);
+    run->sensors = MeasureSensorAgreement(run->records, world, control_step_s);
     const std::vector<double> f = run->Fitnesses();
     run->mean = Mean(f);
     run->sd = SampleSd(f);

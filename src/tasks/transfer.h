@@ -26,15 +26,22 @@ struct Confusion {
   double MissRate() const;
 };
 
+/// Turning rate from which a step counts as turning for SensorAgreement, rad/s (45 deg/s).
+inline constexpr double kTurningRateRadPerS = 0.7853981633974483;
+
 /// Ball and goal detector confusion along recorded trajectories.
 struct SensorAgreement {
-  Confusion ball;  ///< ball detector against world::ComputeView's ball visibility
-  Confusion goal;  ///< goal detector against the goal's visibility
+  Confusion ball;          ///< ball detector against world::ComputeView's ball visibility
+  Confusion goal;          ///< goal detector against the goal's visibility
+  Confusion goal_turning;  ///< goal detector on steps turning at >= kTurningRateRadPerS
+  Confusion goal_steady;   ///< goal detector on the other steps (and each trial's first point)
 };
 
-/// Compares each recorded step's detector outputs with what the geometry says is visible.
+/// Compares each recorded step's detector outputs with what the geometry says is visible; a
+/// step's turning rate is its heading change since the previous point over control_step_s (s).
 SensorAgreement MeasureSensorAgreement(const std::vector<TrialRecord>& records,
-                                       const world::WorldParams& world);
+                                       const world::WorldParams& world,
+                                       double control_step_s = 0.2);
 
 /// One controller's trials in one backend.
 struct BackendRun {

@@ -36,6 +36,27 @@ TEST(TransferTest, ConfusionCountsAgainstGeometry) {
   EXPECT_NEAR(a.ball.MissRate(), 1.0 / 3.0, 1e-12);
 }
 
+int Steps(const Confusion& c) {
+  return c.true_positive + c.false_positive + c.true_negative + c.false_negative;
+}
+
+TEST(TransferTest, GoalAgreementIsSplitByTurningRate) {
+  const world::WorldParams world;
+  TrialRecord r = Trial(1, 1.0);
+  // 0.2 rad in a 0.2 s step is 1 rad/s (turning); 0.1 rad is 0.5 rad/s (steady).
+  for (double theta : {0.2, 0.3, 0.3}) {
+    TrajectoryPoint p = r.points.back();
+    p.robot.theta = theta;
+    r.points.push_back(p);
+  }
+  const SensorAgreement a = MeasureSensorAgreement({r}, world, 0.2);
+  EXPECT_EQ(Steps(a.goal), 4);
+  EXPECT_EQ(Steps(a.goal_turning), 1);
+  EXPECT_EQ(Steps(a.goal_steady), 3);
+  // with a 0.1 s step, 0.1 rad is 1 rad/s: two turning steps.
+  EXPECT_EQ(Steps(MeasureSensorAgreement({r}, world, 0.1).goal_turning), 2);
+}
+
 TEST(TransferTest, SameFitnessIsNotSignificantDifferentIs) {
   ControllerTransfer same;
   for (double f : {150.0, 160.0, 170.0, 165.0}) {
