@@ -10,6 +10,7 @@ patience: 15
 anomalous_share: 0.75
 remove_anomalous: false
 baselines: true
+report_splits: [validation]  # also scored on the mixed validation set (30/30/20/20; Done-when 2)
 intensity_scale: 0.12156862745098039  # grey 255 -> 31: intensities share the index constants' range
 language:
   pixels: 32

@@ -80,6 +80,18 @@ nlohmann::ordered_json Report(const vision::TrainConfig& c, const vision::TrainR
        [std::string(vision::CategoryName(static_cast<vision::Category>(k)))] =
            r.anomalous.per_category[static_cast<std::size_t>(k)];
   }
+  for (std::size_t k = 0; k < r.report_scores.size(); ++k) {
+    const vision::SplitScore& s = r.report_scores[k];
+    nlohmann::ordered_json e = {{"images", s.images}, {"score", s.score}};
+    if (vision::IsDetector(c.kind))
+      for (int q = 0; q < vision::kNumCategories; ++q)
+        e["by_category"][std::string(vision::CategoryName(static_cast<vision::Category>(q)))] = {
+            {"images", s.count[static_cast<std::size_t>(q)]},
+            {"accuracy", s.by_category[static_cast<std::size_t>(q)]}};
+    for (const auto& b : r.baselines)
+      if (k < b.extra_scores.size()) e["baselines"][b.method] = b.extra_scores[k];
+    j["report_splits"][s.split] = e;
+  }
   for (const auto& b : r.baselines)
     j["baselines"][b.method] = {
         {"train", b.train_score}, {"validation", b.validation_score}, {"seconds", b.seconds}};
@@ -130,6 +142,13 @@ int RunTrain(const TrainOptions& o) {
   for (const auto& b : result.baselines)
     fmt::print("  baseline {}: validation {:.4f}, training {:.4f} ({:.2f} s)\n", b.method,
                b.validation_score, b.train_score, b.seconds);
+  for (std::size_t k = 0; k < result.report_scores.size(); ++k) {
+    const vision::SplitScore& s = result.report_scores[k];
+    fmt::print("  on split '{}' ({} images): GP {:.4f}", s.split, s.images, s.score);
+    for (const auto& b : result.baselines)
+      if (k < b.extra_scores.size()) fmt::print(", {} {:.4f}", b.method, b.extra_scores[k]);
+    fmt::print("\n");
+  }
   fmt::print("wrote {}.yaml\n", base);
   return 0;
 }

@@ -77,6 +77,7 @@ vision::TrainConfig ReadTrainConfig(ConfigReader& root) {
                "must be in (0, 1]");
   root.Read("remove_anomalous", &c.remove_anomalous);
   root.Read("baselines", &c.baselines);
+  root.Read("report_splits", &c.report_splits);
   root.Read("position_ball_only", &c.position_ball_only);
   root.Read("position_bins", &c.position_bins);
   root.Require(c.position_bins >= 2 && c.position_bins <= 64, "position_bins",

@@ -69,6 +69,10 @@ std::vector<BaselineResult> RunBaselines(const BaselineData& data, bool classify
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     r.train_score = Score(Predict(model, xt, mlp && classify), data.train_y, classify);
     r.validation_score = Score(Predict(model, xv, mlp && classify), data.validation_y, classify);
+    for (std::size_t k = 0; k < data.extra.size(); ++k)
+      r.extra_scores.push_back(
+          Score(Predict(model, Rows(data.extra[k], data.features), mlp && classify),
+                data.extra_y[k], classify));
     results.push_back(r);
   };
 

@@ -153,7 +153,8 @@ RunOutcome Evolve(const TrainConfig& config, std::shared_ptr<const gp::Primitive
 }
 
 BaselineData MakeBaselineData(const Dataset& dataset, const TrainConfig& config,
-                              const SensorData& train, const SensorData& validation) {
+                              const SensorData& train, const SensorData& validation,
+                              const std::vector<SensorData>& extra) {
   const int r = Resolution(dataset, config);
   BaselineData d;
   d.features = config.language.pixels;
@@ -164,6 +165,11 @@ BaselineData MakeBaselineData(const Dataset& dataset, const TrainConfig& config,
   };
   fill(train, &d.train, &d.train_y);
   fill(validation, &d.validation, &d.validation_y);
+  for (const SensorData& e : extra) {
+    d.extra.emplace_back();
+    d.extra_y.emplace_back();
+    fill(e, &d.extra.back(), &d.extra_y.back());
+  }
   return d;
 }
 
@@ -227,11 +233,38 @@ double ScoreSensor(const Sensor& sensor, const Dataset& dataset, const SensorDat
   return raw.empty() ? 0.0 : static_cast<double>(correct) / static_cast<double>(raw.size());
 }
 
+SplitScore ScoreSensorOnSplit(const Sensor& sensor, const Dataset& dataset,
+                              const TrainConfig& config, const std::string& split) {
+  const SensorData data = SelectSensorData(dataset, config, split);
+  SplitScore out;
+  out.split = split;
+  out.images = static_cast<int>(data.indices.size());
+  out.score = ScoreSensor(sensor, dataset, data);
+  if (IsDetector(sensor.kind)) {
+    const int r = dataset.ResolutionIndex(sensor.pixels());
+    EVOBALL_CHECK(r >= 0, "dataset lacks the sensor's resolution");
+    std::array<int, kNumCategories> correct{};
+    for (std::size_t k = 0; k < data.indices.size(); ++k) {
+      const int i = data.indices[k];
+      const auto c =
+          static_cast<std::size_t>(dataset.records[static_cast<std::size_t>(i)].category);
+      ++out.count[c];
+      correct[c] += (sensor.Raw(dataset.Image(r, i)) > 0.0) == (data.targets[k] > 0.5);
+    }
+    for (std::size_t c = 0; c < out.count.size(); ++c)
+      out.by_category[c] = out.count[c] > 0 ? static_cast<double>(correct[c]) / out.count[c] : 0.0;
+  }
+  return out;
+}
+
 TrainResult TrainSensor(const TrainConfig& config, const Dataset& dataset, ThreadPool* pool) {
   config.gp.Validate();
   const auto t0 = std::chrono::steady_clock::now();
   const SensorData train_data = SelectSensorData(dataset, config, config.train_split);
   const SensorData validation_data = SelectSensorData(dataset, config, config.validation_split);
+  std::vector<SensorData> report_data;
+  for (const std::string& split : config.report_splits)
+    report_data.push_back(SelectSensorData(dataset, config, split));
   std::shared_ptr<const gp::PrimitiveSet> language = gp::MakeClassifierLanguage(config.language);
   const Batch validation = MakeBatch(dataset, config, validation_data);
   Batch train = MakeBatch(dataset, config, train_data);
@@ -294,25 +327,16 @@ TrainResult TrainSensor(const TrainConfig& config, const Dataset& dataset, Threa
     CalibratePosition(raw, train.targets, config.position_bins, &s.position_edges,
                       &s.position_values);
   } else {
-    const int r = Resolution(dataset, config);
-    std::array<int, kNumCategories> correct{};
-    for (std::size_t k = 0; k < validation_data.indices.size(); ++k) {
-      const int i = validation_data.indices[k];
-      const auto c =
-          static_cast<std::size_t>(dataset.records[static_cast<std::size_t>(i)].category);
-      ++result.validation_count[c];
-      correct[c] += (s.Raw(dataset.Image(r, i)) > 0.0) == (validation_data.targets[k] > 0.5);
-    }
-    for (int c = 0; c < kNumCategories; ++c)
-      result.validation_by_category[static_cast<std::size_t>(c)] =
-          result.validation_count[static_cast<std::size_t>(c)] > 0
-              ? static_cast<double>(correct[static_cast<std::size_t>(c)]) /
-                    result.validation_count[static_cast<std::size_t>(c)]
-              : 0.0;
+    const SplitScore v = ScoreSensorOnSplit(s, dataset, config, config.validation_split);
+    result.validation_by_category = v.by_category;
+    result.validation_count = v.count;
   }
+  for (const std::string& split : config.report_splits)
+    result.report_scores.push_back(ScoreSensorOnSplit(s, dataset, config, split));
   if (config.baselines)
-    result.baselines = RunBaselines(MakeBaselineData(dataset, config, train_data, validation_data),
-                                    IsDetector(config.kind), config.seed);
+    result.baselines =
+        RunBaselines(MakeBaselineData(dataset, config, train_data, validation_data, report_data),
+                     IsDetector(config.kind), config.seed);
   return result;
 }
 

@@ -7,6 +7,7 @@
 /// anomalous-image check of section 7.1.1 is reported and, optionally, those images are removed
 /// from training and the run repeated. OpenCV ml baselines run on the same splits and pixels.
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -40,6 +41,9 @@ struct TrainConfig {
                                   ///< final population is anomalous (section 7.1.1)
   bool remove_anomalous = false;  ///< remove them from training and evolve again
   bool baselines = true;          ///< also train the OpenCV baselines
+  /// Further splits the chosen sensor (and the baselines) are scored on after training, e.g.
+  /// the mixed `validation` split for a goal detector chosen on `goal_validation`.
+  std::vector<std::string> report_splits;
 };
 
 /// One generation of a training run.
@@ -59,6 +63,16 @@ struct AnomalousReport {
   int checked = 0;                                 ///< training images checked
 };
 
+/// The chosen sensor's score on one of TrainConfig::report_splits.
+struct SplitScore {
+  std::string split;   ///< split name
+  int images = 0;      ///< images scored
+  double score = 0.0;  ///< proportion correct or rank correlation
+  /// Accuracy per category (detectors; 0 for categories absent from the split).
+  std::array<double, kNumCategories> by_category{};
+  std::array<int, kNumCategories> count{};  ///< images per category
+};
+
 /// Everything a training run produced.
 struct TrainResult {
   Sensor sensor;                         ///< the chosen sensor
@@ -72,6 +86,7 @@ struct TrainResult {
   int validation_images = 0;                           ///< validation images
   double seconds = 0.0;                                ///< GP time (all runs), s
   std::vector<BaselineResult> baselines;               ///< OpenCV baselines on the same data
+  std::vector<SplitScore> report_scores;               ///< one per TrainConfig::report_splits
 };
 
 /// The images of a split that a sensor kind trains or validates on, with targets: detectors
@@ -88,6 +103,11 @@ SensorData SelectSensorData(const Dataset& dataset, const TrainConfig& config,
 /// Validation-style score of a sensor on images: proportion correct (detectors) or rank
 /// correlation of raw output with ball position (position sensor).
 double ScoreSensor(const Sensor& sensor, const Dataset& dataset, const SensorData& data);
+
+/// Scores a detector or position sensor on a split with the per-category breakdown
+/// (detectors). Throws InputError as SelectSensorData.
+SplitScore ScoreSensorOnSplit(const Sensor& sensor, const Dataset& dataset,
+                              const TrainConfig& config, const std::string& split);
 
 /// Trains a sensor. pool may be null (one thread); results do not depend on its size.
 TrainResult TrainSensor(const TrainConfig& config, const Dataset& dataset, ThreadPool* pool);

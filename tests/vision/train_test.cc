@@ -131,6 +131,38 @@ TEST(TrainSensor, BaselinesScoreOnTheSameData) {
   }
 }
 
+TEST(TrainSensor, ReportSplitsScoreTheChosenSensorAndBaselinesOnFurtherSplits) {
+  const Dataset d = SyntheticDataset(9);
+  TrainConfig c = SmallConfig(SensorKind::kGoalDetector);
+  c.train_split = "goal_train";
+  c.validation_split = "goal_validation";
+  c.report_splits = {"validation", "goal_validation"};
+  c.baselines = true;
+  const TrainResult r = TrainSensor(c, d, nullptr);
+  ASSERT_EQ(r.report_scores.size(), 2u);
+  const SplitScore& mixed = r.report_scores[0];
+  EXPECT_EQ(mixed.split, "validation");
+  EXPECT_EQ(mixed.images, 300);
+  EXPECT_NEAR(mixed.score, ScoreSensor(r.sensor, d, SelectSensorData(d, c, "validation")), 1e-12);
+  // The mixed set has ball-and-goal images, which the goal detector's own sets lack.
+  EXPECT_GT(mixed.count[static_cast<std::size_t>(Category::kBallGoal)], 0);
+  double weighted = 0.0;
+  for (std::size_t k = 0; k < mixed.count.size(); ++k)
+    weighted += mixed.by_category[k] * mixed.count[k];
+  EXPECT_NEAR(weighted / mixed.images, mixed.score, 1e-12);
+  // On its own validation split it scores what chose it.
+  EXPECT_EQ(r.report_scores[1].score, r.sensor.provenance.validation_fitness);
+  EXPECT_EQ(r.report_scores[1].count[static_cast<std::size_t>(Category::kBallGoal)], 0);
+  ASSERT_EQ(r.baselines.size(), 4u);
+  for (const auto& b : r.baselines) {
+    ASSERT_EQ(b.extra_scores.size(), 2u) << b.method;
+    EXPECT_EQ(b.extra_scores[1], b.validation_score) << b.method;
+    EXPECT_GT(b.extra_scores[0], 0.5) << b.method;
+  }
+  c.report_splits = {"nope"};
+  EXPECT_THROW(TrainSensor(c, d, nullptr), InputError);
+}
+
 TEST(SelectSensorData, BadSplitsAreInputErrors) {
   const Dataset d = SyntheticDataset(8);
   TrainConfig c = SmallConfig(SensorKind::kBallDetector);
