@@ -1,7 +1,9 @@
 # The ball detector (thesis sections 6.3, 7.1.1): steady-state GP over the classifier language
-# with PIXEL access, MAX/MIN and the first-order edge function, on 32-pixel images; fitness is
-# the proportion of the mixed training set (30% ball, 30% goal, 20% both, 20% background)
-# classified correctly; the validation set chooses the sensor and stops on a downturn.
+# with PIXEL access and MAX/MIN on 32-pixel images (16 and 64 possible); no edge function (on
+# this dataset EDGE1 lowers the 5-seed median validation score, 0.912 against 0.927: see the
+# ablations and docs/vision.md); fitness is the proportion of the mixed training set (30% ball, 30% goal, 20% both,
+# 20% background) classified correctly; the validation set chooses the sensor and stops on a
+# downturn.
 # `evoball sensor train configs/sensors/ball_detector.yaml --dataset DIR --out DIR`
 sensor: ball_detector
 name: ball_detector
@@ -16,7 +18,7 @@ intensity_scale: 0.12156862745098039  # grey 255 -> 31: intensities share the in
 language:
   pixels: 32               # 16 and 64 are options (section 7.1.1)
   with_minmax: true        # MAX and MIN terminals (table 7.1)
-  with_edge1: true         # EDGE1 = I(x+1) - I(x), eq. 7.2
+  with_edge1: false        # EDGE1 = I(x+1) - I(x), eq. 7.2 (ablation/ball_detector_edge1.yaml)
   with_edge2: false        # EDGE2, eq. 7.1 (no significant gain in the thesis)
 gp:
   population: 1000

@@ -92,7 +92,8 @@ TEST(TrainConfigIo, ShippedConfigsCarryTheThesisParameters) {
   EXPECT_EQ(b.gp.copy, 0.15);
   EXPECT_EQ(b.gp.mutation, 0.5);
   EXPECT_EQ(b.language.pixels, 32);
-  EXPECT_TRUE(b.language.with_edge1);
+  EXPECT_FALSE(b.language.with_edge1);
+  EXPECT_TRUE(b.language.with_minmax);
   const vision::TrainConfig g = LoadTrainConfig("configs/sensors/goal_detector.yaml");
   EXPECT_EQ(g.gp.max_depth_crossover, 14);
   EXPECT_EQ(g.train_split, "goal_train");
@@ -139,6 +140,7 @@ TEST(ShippedSensors, LoadByNameAndTheirTablesLoadIntoTheLutFormat) {
     const vision::Sensor s = LoadSensor(name, 32);
     EXPECT_EQ(s.name, name);
     EXPECT_GT(s.provenance.validation_fitness, 0.8) << name;
+    EXPECT_THROW(LoadSensor(name, 64), InputError) << name;
   }
   SensorTablePaths paths;
   paths.ball_detector = "data/sensors/trained/ball_detector_table.yaml";

@@ -1,4 +1,4 @@
-# Ablation: the ball detector with the second-order edge function (eq. 7.1) added.
+# Ablation: the ball detector with both edge functions, EDGE1 (eq. 7.2) and EDGE2 (eq. 7.1).
 # Otherwise identical to configs/sensors/ball_detector.yaml.
 sensor: ball_detector
 name: ball_detector_edge2
@@ -14,7 +14,7 @@ language:
   pixels: 32               # 16 and 64 are options (section 7.1.1)
   with_minmax: true        # MAX and MIN terminals (table 7.1)
   with_edge1: true         # EDGE1 = I(x+1) - I(x), eq. 7.2
-  with_edge2: true         # EDGE2 added
+  with_edge2: true         # EDGE2, eq. 7.1
 gp:
   population: 1000
   generations: 50

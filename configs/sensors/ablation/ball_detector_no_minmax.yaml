@@ -13,7 +13,7 @@ intensity_scale: 0.12156862745098039  # grey 255 -> 31: intensities share the in
 language:
   pixels: 32               # 16 and 64 are options (section 7.1.1)
   with_minmax: false       # no MAX and MIN terminals (table 7.1)
-  with_edge1: true         # EDGE1 = I(x+1) - I(x), eq. 7.2
+  with_edge1: false        # as configs/sensors/ball_detector.yaml
   with_edge2: false        # EDGE2, eq. 7.1 (no significant gain in the thesis)
 gp:
   population: 1000

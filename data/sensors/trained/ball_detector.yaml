@@ -4,18 +4,18 @@ version: 1
 name: ball_detector
 sensor: ball_detector
 intensity_scale: 0.12156862745098039
-language: {pixels: 32, with_minmax: true, with_edge1: true, with_edge2: false, minmax_index: false, pixel_terminals: false, constant_lo: 0, constant_hi: 0}
+language: {pixels: 32, with_minmax: true, with_edge1: false, with_edge2: false, minmax_index: false, pixel_terminals: false, constant_lo: 0, constant_hi: 0}
 provenance:
-  dataset: "/tmp/vision/ds1"
-  dataset_hash: "804aa40a0a4a7c2d"
+  dataset: "/tmp/vision/d1"
+  dataset_hash: "178e36f48e080949"
   train_split: "train"
   validation_split: "validation"
-  seed: 1
-  generation: 47
-  generations_run: 50
-  train_fitness: 0.935
-  validation_fitness: 0.933
+  seed: 5
+  generation: 26
+  generations_run: 41
+  train_fitness: 0.929
+  validation_fitness: 0.929
   anomalous_removed: 0
   config: "configs/sensors/ball_detector.yaml"
-  generator: "evoball 0.1.0 (611ba4e5f1e1-dirty)"
-tree: "(+ (* (IFLTE (IFLTE 3.5261986124833387 3.5261986124833387 2.7400182374752555 MIN) (* (% 0.3586185943410014 MIN) MAX) (% (- 15.533972409286209 MIN) MAX) (+ (IFLTE MIN (+ (- MAX 23.427862863413548) (EDGE1 29.789199252733923)) 19.924692034951672 18.954767233946896) (+ MIN (+ MIN MAX)))) (+ (* (IFLTE MIN 3.5261986124833387 2.7400182374752555 13.56570338061896) (% MAX 10.727159882194576)) (- MAX (+ 18.003791191338827 MIN)))) (IFLTE MIN (- (* (IFLTE MIN 3.5261986124833387 2.7400182374752555 13.56570338061896) (% MAX 10.727159882194576)) MIN) 6.043531171577348 (* (IFLTE 15.533972409286209 (* (% 0.3586185943410014 MIN) MAX) MIN (- MAX (+ 18.003791191338827 MIN))) (+ (* (IFLTE (IFLTE MIN MIN 6.159227010317442 4.092759514079054) 3.5261986124833387 2.7400182374752555 13.56570338061896) (% MAX 10.727159882194576)) (PIXEL MIN)))))"
+  generator: "evoball 0.1.0 (d915edadcf14-dirty)"
+tree: "(% (IFLTE (IFLTE (+ MAX 13.888183154331303) (IFLTE MAX (% (+ (PIXEL MAX) MIN) MIN) 21.77135628476511 (- MIN 22.453446932677068)) (- (% 30.783763336752504 MIN) (% MIN MAX)) (IFLTE MAX (* MIN 8.011651514030854) 2.533818825142437 (+ (- (PIXEL MIN) (- MIN MAX)) 27.07917303912027))) (* (- (+ MAX 13.888183154331303) (+ 30.25483767582515 MIN)) (- (+ MIN MIN) (+ 6.8648769322418115 2.4176179566900453))) (% (- (+ MAX 13.888183154331303) (+ 30.25483767582515 MIN)) MAX) (- (- (+ (- (+ MAX MAX) (- MIN MAX)) 27.07917303912027) (* MIN 8.011651514030854)) (% (PIXEL (+ MAX 30.50210156784629)) (IFLTE (+ (IFLTE MIN MAX 8.131575152130196 MAX) (IFLTE MAX MAX MAX 13.188628986504229)) MAX MAX 6.668884752297112)))) (% MAX MAX))"

@@ -1,7 +1,7 @@
-# Ablation: the ball detector without the edge functions (section 7.1.1, before edge detection).
+# Ablation: the ball detector with the first-order edge function EDGE1 (eq. 7.2, section 7.1.1).
 # Otherwise identical to configs/sensors/ball_detector.yaml.
 sensor: ball_detector
-name: ball_detector_no_edge
+name: ball_detector_edge1
 seed: 1
 train_split: train
 validation_split: validation
@@ -13,7 +13,7 @@ intensity_scale: 0.12156862745098039  # grey 255 -> 31: intensities share the in
 language:
   pixels: 32               # 16 and 64 are options (section 7.1.1)
   with_minmax: true        # MAX and MIN terminals (table 7.1)
-  with_edge1: false        # no EDGE1
+  with_edge1: true         # EDGE1 = I(x+1) - I(x), eq. 7.2
   with_edge2: false        # EDGE2, eq. 7.1 (no significant gain in the thesis)
 gp:
   population: 1000

@@ -1,0 +1,45 @@
+# Ball homing (thesis section 8.3) with the characterisation tables of this repository's own
+# trained virtual sensors (data/sensors/trained/, docs/vision.md) instead of the default
+# tables: issue 6, "Done when" 4. Otherwise identical to configs/ball_homing.yaml (the same as
+# `evoball evolve configs/ball_homing.yaml --set sensor_tables.ball_detector=...` for each).
+task: ball_homing
+backend: lut
+seed: 1
+sensor_tables:
+  ball_detector: data/sensors/trained/ball_detector_table.yaml
+  goal_detector: data/sensors/trained/goal_detector_table.yaml
+  ball_position: data/sensors/trained/ball_position_table.yaml
+lut:
+  ball_model: box
+fitness:
+  tau_m: 0.066
+trials:
+  steps: 200          # T
+  repeats: 3          # three runs of each start (noisy ball detector)
+  combination: mean   # section 8.1
+  ball_m: [0.4, 0.35] # the centre spot
+  starts:
+    # six starts tending to be distanced from the ball
+    - {x_m: 0.12, y_m: 0.12, heading_deg: 0}
+    - {x_m: 0.68, y_m: 0.12, heading_deg: 90}
+    - {x_m: 0.68, y_m: 0.58, heading_deg: 180}
+    - {x_m: 0.12, y_m: 0.58, heading_deg: -90}
+    - {x_m: 0.10, y_m: 0.35, heading_deg: 180}
+    - {x_m: 0.70, y_m: 0.35, heading_deg: 90}
+    # the two extra starts of section 8.3: 5 cm from a wall (body to wall), facing the wall and
+    # facing a corner
+    - {x_m: 0.40, y_m: 0.0785, heading_deg: -90}
+    - {x_m: 0.15, y_m: 0.6215, heading_deg: 150}
+gp:                   # table 8.1
+  population: 30
+  generations: 50
+  loop: steady_state
+  max_depth_new: 5
+  max_depth_crossover: 8
+  max_mutation_depth: 3
+  tournament: 2
+  crossover_any: 0.2
+  crossover_function: 0.2
+  copy: 0.15
+  mutation: 0.45
+  parsimony: 0.0
