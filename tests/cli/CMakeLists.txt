@@ -1,10 +1,31 @@
 # cli_test: unit tests of the CLI helpers (compiled in from src/cli/cli_*.cc) and end-to-end tests
 # that run the built `evoball` binary (hence the dependency on it).
 file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+# *_browser_test.cc: pages played in headless Chromium, in their own binary with the ctest label
+# "browser" and a long timeout (ctest -L browser / -LE browser).
+file(GLOB cli_browser_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_browser_test.cc)
+if(cli_browser_tests)
+  list(REMOVE_ITEM cli_tests ${cli_browser_tests})
+endif()
 if(cli_tests)
   evoball_test(cli_test SOURCES ${cli_tests} ${PROJECT_SOURCE_DIR}/src/cli/cli_progress.cc
                LIBS evoball_io evoball_tasks evoball_vision evoball_render evoball_sim_bullet
                     evoball_sim_lut evoball_world evoball_gp evoball_core fmt::fmt spdlog::spdlog
                     nlohmann_json::nlohmann_json)
   add_dependencies(cli_test evoball)
+endif()
+if(cli_browser_tests)
+  add_executable(cli_browser_test ${cli_browser_tests})
+  evoball_target_options(cli_browser_test)
+  target_link_libraries(cli_browser_test PRIVATE evoball_io evoball_tasks evoball_vision
+                        evoball_render evoball_sim_bullet evoball_sim_lut evoball_world evoball_gp
+                        evoball_core opencv::imgcodecs opencv::imgproc opencv::core GTest::gtest
+                        GTest::gtest_main)
+  target_compile_definitions(cli_browser_test PRIVATE EVOBALL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             EVOBALL_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(cli_browser_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                       DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "EVOBALL_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+                                  LABELS browser TIMEOUT 900)
+  add_dependencies(cli_browser_test evoball)
 endif()
