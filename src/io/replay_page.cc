@@ -564,7 +564,7 @@ std::string HtmlPage(std::string_view title, std::string_view body) {
       "0}\ntable.evt{border-collapse:collapse;font-size:"
       "12px;background:#fff}\ntable.evt th,table.evt td{border:1px solid #ccc;padding:2px 6px;"
       "text-align:right}\ntable.evt th{background:#eee}\ntable.evt td.s{text-align:left}\n"
-      "code{font-size:12px}\n</style>\n</head>\n<body>\n";
+      "code{font-size:12px}\npre{white-space:pre-wrap}\n</style>\n</head>\n<body>\n";
   out += body;
   out += "</body>\n</html>\n";
   return out;

@@ -196,7 +196,7 @@ TEST(ReplayPageTest, GoldenHash) {
   const std::string html = FormatReplayPage(Tracks(true), world::WorldParams{}, ReplayOptions{});
   Fnv1a h;
   h.Add(html);
-  EXPECT_EQ(h.value(), 0x9d18aaa928a6a5c3ULL)
+  EXPECT_EQ(h.value(), 0x361357b50c85d918ULL)
       << std::hex << h.value() << " (" << std::dec << html.size() << " bytes)";
 }
 
