@@ -54,9 +54,9 @@ constexpr std::string_view kViewerStyle = R"CSS(
 .evr-controls button{font:inherit;min-width:5.5em}
 .evr-controls input[type=range]{width:420px}
 .evr-panels{display:flex;flex-wrap:wrap;gap:24px;align-items:flex-start}
-.evr-panel{border:1px solid #ccc;border-radius:6px;padding:8px;background:#fff}
-.evr-panel h3{margin:0 0 4px 0;font-size:15px}
-.evr-meta{color:#555;font-size:12px;margin-bottom:4px}
+.evr-panel{border:1px solid #ccc;border-radius:6px;padding:8px;background:#fff;max-width:560px}
+.evr-panel h3{margin:0 0 4px 0;font-size:15px;overflow-wrap:anywhere}
+.evr-meta{color:#555;font-size:12px;margin-bottom:4px;overflow-wrap:anywhere}
 .evr-panel canvas{display:block}
 .evr-cam{display:flex;gap:10px;margin-top:8px;align-items:flex-start}
 .evr-readout{font:12px/1.35 monospace;white-space:pre;margin:0}

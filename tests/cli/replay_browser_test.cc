@@ -46,7 +46,8 @@ int Shell(const std::string& command) {
 std::string ChromiumArgs(const std::string& dir) {
   return std::string(kChromium) +
          " --headless=new --no-sandbox --disable-gpu --hide-scrollbars --no-first-run "
-         "--disable-extensions --force-device-scale-factor=1 --user-data-dir=" +
+         "--disable-extensions --disable-dev-shm-usage --force-device-scale-factor=1 "
+         "--user-data-dir=" +
          dir + "/profile";
 }
 

@@ -196,7 +196,7 @@ TEST(ReplayPageTest, GoldenHash) {
   const std::string html = FormatReplayPage(Tracks(true), world::WorldParams{}, ReplayOptions{});
   Fnv1a h;
   h.Add(html);
-  EXPECT_EQ(h.value(), 0x361357b50c85d918ULL)
+  EXPECT_EQ(h.value(), 0x7e0fb9bafd72755bULL)
       << std::hex << h.value() << " (" << std::dec << html.size() << " bytes)";
 }
 
