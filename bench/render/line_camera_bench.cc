@@ -1,5 +1,6 @@
 // Line-camera frame costs (issue 5, "Done when" 3): a 64-pixel frame unblurred, with motion blur
-// while spinning (1 rev/s by default), and dataset-style random frames. One camera, one thread.
+// while spinning (1 rev/s by default), and dataset-style random frames. One camera, one thread;
+// each benchmark runs for the OSMesa and the EGL surfaceless backend (/osmesa, /egl).
 // LP_NUM_THREADS=0 (llvmpipe rasterises on the calling thread) is set unless already given: it is
 // the fastest for these tiny framebuffers.
 
@@ -7,6 +8,7 @@
 
 #include <cstdlib>
 #include <memory>
+#include <string>
 
 #include "render/factory.h"
 #include "render/line_camera.h"
@@ -14,15 +16,29 @@
 namespace evoball::render {
 namespace {
 
-std::unique_ptr<LineCamera> Camera() {
+// The camera of the backend named by state.range(0) (a GlBackend), or null after SkipWithError.
+std::unique_ptr<LineCamera> Camera(benchmark::State& state) {
   setenv("LP_NUM_THREADS", "0", 0);
   static const world::WorldParams world;
-  return MakeLineCamera(CameraParams{}, world, SceneAppearance{});
+  CameraParams params;
+  params.gl = static_cast<GlBackend>(state.range(0));
+  std::string why;
+  if (!RenderAvailable(params.gl, &why)) {
+    state.SkipWithError(why.c_str());
+    return nullptr;
+  }
+  return MakeLineCamera(params, world, SceneAppearance{});
+}
+
+void Backends(benchmark::internal::Benchmark* b) {
+  b->ArgName("gl");
+  for (GlBackend g : {GlBackend::kOsMesa, GlBackend::kEgl}) b->Arg(static_cast<int>(g));
 }
 
 // A still frame of ball and goal.
 void BM_FrameStill(benchmark::State& state) {
-  auto cam = Camera();
+  auto cam = Camera(state);
+  if (!cam) return;
   Frame f;
   Rng rng(1);
   const Pose2 robot{0.3, 0.35, 0.0};
@@ -32,27 +48,33 @@ void BM_FrameStill(benchmark::State& state) {
     benchmark::DoNotOptimize(f.pixels.data());
   }
 }
-BENCHMARK(BM_FrameStill)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FrameStill)->Apply(Backends)->Unit(benchmark::kMicrosecond);
 
-// A frame while spinning in place at state.range(0) degrees per second.
+// A frame while spinning in place at state.range(1) degrees per second.
 void BM_FrameSpinning(benchmark::State& state) {
-  auto cam = Camera();
+  auto cam = Camera(state);
+  if (!cam) return;
   Frame f;
   Rng rng(1);
   const Pose2 robot{0.3, 0.35, 0.0};
   const Vec2 ball(0.55, 0.38);
-  const auto substeps = SpinSubsteps(robot, ball, static_cast<double>(state.range(0)), 0.2, 21);
+  const auto substeps = SpinSubsteps(robot, ball, static_cast<double>(state.range(1)), 0.2, 21);
   for (auto _ : state) {
     cam->RenderMotion(substeps, true, Lighting{}, rng, &f);
     benchmark::DoNotOptimize(f.pixels.data());
   }
   state.counters["subframes"] = f.subframes;
 }
-BENCHMARK(BM_FrameSpinning)->Arg(90)->Arg(360)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FrameSpinning)
+    ->ArgNames({"gl", "dps"})
+    ->ArgsProduct({{static_cast<int>(GlBackend::kOsMesa), static_cast<int>(GlBackend::kEgl)},
+                   {90, 360}})
+    ->Unit(benchmark::kMicrosecond);
 
 // Dataset-style: random robot pose, ball and light level each frame, a shaded patch every 4th.
 void BM_DatasetFrames(benchmark::State& state) {
-  auto cam = Camera();
+  auto cam = Camera(state);
+  if (!cam) return;
   Frame f;
   Rng rng(7);
   Lighting light;
@@ -68,7 +90,7 @@ void BM_DatasetFrames(benchmark::State& state) {
   state.counters["images_per_s"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_DatasetFrames)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DatasetFrames)->Apply(Backends)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace evoball::render

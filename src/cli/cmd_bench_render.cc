@@ -2,7 +2,8 @@
 // microseconds per 64-pixel frame still and while spinning (motion blur), and images per second
 // for dataset-style rendering (random pose, ball and light each frame). Each figure is the median
 // of --repetitions runs; wall and CPU time are both given (CPU time is steadier on a shared
-// machine). LP_NUM_THREADS=0 is set unless already given.
+// machine). LP_NUM_THREADS=0 is set unless already given. --gl picks the backend (osmesa, egl,
+// auto, or all: every backend available here, one after the other).
 
 #include <fmt/core.h>
 
@@ -26,6 +27,7 @@ struct BenchRenderOptions {
   int frames = 2000;
   int repetitions = 5;
   double spin_dps = 360.0;
+  std::string gl = "all";
 };
 
 double Seconds(clockid_t clock) {
@@ -53,17 +55,17 @@ Timing Measure(int frames, int repetitions, F&& frame) {
   return {wall[wall.size() / 2], cpu[cpu.size() / 2]};
 }
 
-int Run(const BenchRenderOptions& o) {
-  if (o.frames < 1) throw InputError("", 0, "--frames", "must be at least 1");
-  if (o.repetitions < 1) throw InputError("", 0, "--repetitions", "must be at least 1");
-  setenv("LP_NUM_THREADS", "0", 0);
+// Benchmarks one camera; returns false (after a message) when it cannot be made.
+bool RunOne(const BenchRenderOptions& o, render::GlBackend backend) {
   const world::WorldParams world;
+  render::CameraParams params;
+  params.gl = backend;
   std::unique_ptr<render::LineCamera> cam;
   try {
-    cam = render::MakeLineCamera(render::CameraParams{}, world, render::SceneAppearance{});
+    cam = render::MakeLineCamera(params, world, render::SceneAppearance{});
   } catch (const render::RenderUnavailable& e) {
     std::fprintf(stderr, "evoball: error: %s\n", e.what());
-    return 2;
+    return false;
   }
   render::Frame f;
   Rng rng(1);
@@ -99,7 +101,30 @@ int Run(const BenchRenderOptions& o) {
   fmt::print("{:<34} {:>10.1f} {:>10.1f}   = {:.0f} images/s wall, {:.0f} per cpu-s\n",
              "dataset frame (random)", dataset.wall_us, dataset.cpu_us, 1e6 / dataset.wall_us,
              1e6 / dataset.cpu_us);
-  return 0;
+  return true;
+}
+
+int Run(const BenchRenderOptions& o) {
+  if (o.frames < 1) throw InputError("", 0, "--frames", "must be at least 1");
+  if (o.repetitions < 1) throw InputError("", 0, "--repetitions", "must be at least 1");
+  setenv("LP_NUM_THREADS", "0", 0);
+  if (o.gl == "all") {
+    int made = 0;
+    for (render::GlBackend b : {render::GlBackend::kOsMesa, render::GlBackend::kEgl}) {
+      std::string why;
+      if (!render::RenderAvailable(b, &why)) {
+        fmt::print("evoball bench render: {} skipped: {}\n", render::GlBackendName(b), why);
+        continue;
+      }
+      made += RunOne(o, b) ? 1 : 0;
+    }
+    if (made == 0) std::fprintf(stderr, "evoball: error: no off-screen GL backend works here\n");
+    return made > 0 ? 0 : 2;
+  }
+  render::GlBackend backend = render::GlBackend::kAuto;
+  if (!render::ParseGlBackend(o.gl, &backend))
+    throw InputError("", 0, "--gl", "expected osmesa, egl, auto or all, got '" + o.gl + "'");
+  return RunOne(o, backend) ? 0 : 2;
 }
 
 EVOBALL_REGISTER_COMMAND(910, [](CLI::App& app, int* exit_status) {
@@ -109,6 +134,7 @@ EVOBALL_REGISTER_COMMAND(910, [](CLI::App& app, int* exit_status) {
   sub->add_option("--frames", o->frames, "still frames per repetition (blurred: a tenth)");
   sub->add_option("--repetitions", o->repetitions, "repetitions (the median is reported)");
   sub->add_option("--spin-dps", o->spin_dps, "spin rate for the blurred frames, degrees/s");
+  sub->add_option("--gl", o->gl, "GL backend: osmesa, egl, auto or all (each available one)");
   sub->final_callback([o, exit_status] { *exit_status = Run(*o); });
 });
 

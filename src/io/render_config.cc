@@ -45,6 +45,10 @@ void ReadCameraConfig(ConfigReader& camera, render::CameraParams* p, world::Robo
     camera.Read("grey_weights", &unused);
   }
   camera.Read("gain", &p->gain);
+  std::string gl = render::GlBackendName(p->gl);
+  camera.Read("gl", &gl);
+  camera.Require(render::ParseGlBackend(gl, &p->gl), "gl",
+                 "expected osmesa, egl or auto, got '" + gl + "'");
   ConfigReader iris = camera.Child("iris");
   iris.Read("enabled", &p->iris);
   iris.Read("reference_integration_s", &p->reference_integration_s);

@@ -1,7 +1,9 @@
 #pragma once
-/// @file Making line cameras. The OSMesa implementation loads libOSMesa at run time (dlopen), so
-/// a machine without it gets a clear RenderUnavailable message rather than a loader failure, and
-/// every GL entry point comes from OSMesa itself (never from a libGL that would do nothing).
+/// @file Making line cameras. Two off-screen GL implementations draw the same images: OSMesa
+/// and EGL surfaceless (CameraParams::gl; auto = OSMesa when present, else EGL). Both libraries
+/// are loaded at run time (dlopen), so a machine without them gets a clear RenderUnavailable
+/// message rather than a loader failure, and every GL entry point comes from the loaded library
+/// (never from a libGL that would do nothing).
 
 #include <memory>
 #include <stdexcept>
@@ -23,14 +25,25 @@ class RenderUnavailable : public std::runtime_error {
 /// names of the `camera:` config section, e.g. "camera.fov_deg").
 void ValidateCamera(const CameraParams& camera, const world::RobotParams& robot);
 
-/// A camera with its own OSMesa context, made and warmed up here (the first frame compiles
-/// llvmpipe's shaders, ~35 ms). Throws InputError for bad parameters, RenderUnavailable when no
-/// context can be made. The library is $EVOBALL_OSMESA_LIBRARY when set, else libOSMesa.so.8.
+/// A camera with its own GL context of kind camera.gl, made and warmed up here (the first frame
+/// compiles llvmpipe's shaders, ~35 ms). Throws InputError for bad parameters,
+/// RenderUnavailable when no context can be made (auto: when neither OSMesa nor EGL works). The
+/// libraries are $EVOBALL_OSMESA_LIBRARY or libOSMesa.so.8, $EVOBALL_EGL_LIBRARY or libEGL.so.1.
 std::unique_ptr<LineCamera> MakeLineCamera(const CameraParams& camera,
                                            const world::WorldParams& world,
                                            const SceneAppearance& appearance);
 
-/// True when an OSMesa context can be made here; otherwise *why (if given) says what to install.
+/// True when a camera of the default kind (auto: OSMesa or EGL) can be made here; otherwise *why
+/// (if given) says what to install.
 bool RenderAvailable(std::string* why = nullptr);
+
+/// True when a camera of the given kind can be made here; otherwise *why says what to install.
+bool RenderAvailable(GlBackend backend, std::string* why);
+
+/// The config spelling of a backend: "auto", "osmesa" or "egl".
+const char* GlBackendName(GlBackend backend) noexcept;
+
+/// Parses "auto", "osmesa" or "egl"; false for anything else.
+bool ParseGlBackend(const std::string& text, GlBackend* backend) noexcept;
 
 }  // namespace evoball::render

@@ -54,6 +54,13 @@ struct Lighting {
   std::vector<ShadedPatch> patches;  ///< shaded regions (may be empty)
 };
 
+/// Which off-screen GL implementation renders the camera (config key `camera.gl`).
+enum class GlBackend : std::uint8_t {
+  kAuto = 0,    ///< OSMesa when libOSMesa loads, else EGL surfaceless
+  kOsMesa = 1,  ///< OSMesa (libOSMesa.so.8; removed from Mesa 25.1)
+  kEgl = 2,     ///< EGL surfaceless (EGL_MESA_platform_surfaceless, libEGL.so.1 + libegl-mesa0)
+};
+
 /// Sensor-side parameters (the optics' geometry is in world::RobotParams: camera_height_m,
 /// camera_forward_m, camera_fov_deg, camera_pixels, camera_vertical_spread_deg).
 struct CameraParams {
@@ -84,6 +91,8 @@ struct CameraParams {
   double parallax_distance_m = 0.15;    ///< nearest scene depth assumed for translation motion, m
 
   int output_pixels = 64;  ///< 64, or the K213's sub-sampled 32 or 16 (every 2nd / 4th pixel)
+
+  GlBackend gl = GlBackend::kAuto;  ///< off-screen GL implementation (same images from either)
 };
 
 /// One image from the camera.
@@ -126,7 +135,7 @@ class LineCamera {
   virtual int full_pixels() const noexcept = 0;
   /// The parameters this camera was made with.
   virtual const CameraParams& params() const noexcept = 0;
-  /// The implementation's name ("osmesa").
+  /// The implementation's name ("osmesa" or "egl").
   virtual const char* name() const noexcept = 0;
 };
 

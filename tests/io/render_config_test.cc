@@ -39,6 +39,7 @@ TEST(RenderConfig, ReadsEveryKey) {
   fill_factor: 0.9
   grey_weights: [0.3, 0.3, 0.4]
   gain: 2.5
+  gl: egl
   iris: {enabled: false, reference_integration_s: 0.04, min_integration_s: 0.002,
          max_integration_s: 0.1, scene_weight: 0.25, scene_reference: 0.1}
   noise: {prnu_sd: 0.01, temporal_sd: 2, seed: 9}
@@ -59,6 +60,7 @@ TEST(RenderConfig, ReadsEveryKey) {
   EXPECT_EQ(p.fill_factor, 0.9);
   EXPECT_EQ(p.grey_weights[2], 0.4);
   EXPECT_EQ(p.gain, 2.5);
+  EXPECT_EQ(p.gl, render::GlBackend::kEgl);
   EXPECT_FALSE(p.iris);
   EXPECT_EQ(p.reference_integration_s, 0.04);
   EXPECT_EQ(p.min_integration_s, 0.002);
@@ -89,6 +91,9 @@ TEST(RenderConfig, OutOfRangeNamesKeyAndLine) {
   EXPECT_EQ(e.line(), 4);
   e = CameraError("camera:\n  blur:\n    max_subframes: 0\n");
   EXPECT_EQ(e.key(), "camera.blur.max_subframes");
+  e = CameraError("camera:\n  fov_deg: 36\n  gl: opengl\n");
+  EXPECT_EQ(e.key(), "camera.gl");
+  EXPECT_EQ(e.line(), 3);
 }
 
 TEST(RenderConfig, UnknownKeysAreErrors) {

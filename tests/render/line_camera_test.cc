@@ -1,4 +1,5 @@
-// Known scenes through the OSMesa line camera (issue 5, "Done when" 1).
+// Known scenes through the line camera (issue 5, "Done when" 1), run against every GL backend
+// (OSMesa and EGL surfaceless; a backend this machine lacks is skipped with the reason).
 
 #include "render/line_camera.h"
 
@@ -13,6 +14,7 @@
 
 #include "core/error.h"
 #include "core/hash.h"
+#include "render/camera_model.h"
 #include "render/factory.h"
 
 namespace evoball::render {
@@ -24,10 +26,15 @@ std::string Dump(const Frame& f) {
   return s;
 }
 
-class LineCameraTest : public ::testing::Test {
+class LineCameraTest : public ::testing::TestWithParam<GlBackend> {
  protected:
-  static std::unique_ptr<LineCamera> Make(const CameraParams& c) {
-    return MakeLineCamera(c, world_, SceneAppearance{});
+  void SetUp() override {
+    std::string why;
+    if (!RenderAvailable(GetParam(), &why)) GTEST_SKIP() << why;
+  }
+  static std::unique_ptr<LineCamera> Make(CameraParams c, const SceneAppearance& appearance = {}) {
+    c.gl = GetParam();
+    return MakeLineCamera(c, world_, appearance);
   }
   static CameraParams Clean() {
     CameraParams c;
@@ -59,7 +66,7 @@ class LineCameraTest : public ::testing::Test {
   static inline const world::WorldParams world_{};
 };
 
-TEST_F(LineCameraTest, CentredBallGivesTheBrightestPixelsAtTheCentre) {
+TEST_P(LineCameraTest, CentredBallGivesTheBrightestPixelsAtTheCentre) {
   auto cam = Make(CameraParams{});
   Frame f;
   Rng rng(7);
@@ -99,7 +106,7 @@ int StripeRuns(const Frame& f, int full, int lo, int hi) {
   return runs;
 }
 
-TEST_F(LineCameraTest, GoalStripesResolvedAt50cmWith32PixelsNotAllWith16) {
+TEST_P(LineCameraTest, GoalStripesResolvedAt50cmWith32PixelsNotAllWith16) {
   const double dist = 0.5;
   const auto [lo, hi] = GoalPixels(dist);
   const int stripes =
@@ -124,7 +131,7 @@ TEST_F(LineCameraTest, GoalStripesResolvedAt50cmWith32PixelsNotAllWith16) {
   EXPECT_LT(runs[2], stripes - 2) << dumps;
 }
 
-TEST_F(LineCameraTest, IrisRemovesTheLightLevelAndItsAblationDoesNot) {
+TEST_P(LineCameraTest, IrisRemovesTheLightLevelAndItsAblationDoesNot) {
   const Pose2 robot = FacingGoal(0.45);
   const Vec2 ball(0.6, 0.3);
   Lighting bright, dim;
@@ -154,15 +161,15 @@ TEST_F(LineCameraTest, IrisRemovesTheLightLevelAndItsAblationDoesNot) {
   }
 }
 
-TEST_F(LineCameraTest, IrisHidesWhetherTheBackgroundIsLightOrDark) {
+TEST_P(LineCameraTest, IrisHidesWhetherTheBackgroundIsLightOrDark) {
   // thesis figure 5.3: with the scene in the light sensor's view, a light and a dark wall give
   // closer images than their reflectances would.
   CameraParams c = Clean();
   c.iris_scene_weight = 1.0;
   SceneAppearance dark, light;
   light.wall = {2.0 * dark.wall.r, 2.0 * dark.wall.g, 2.0 * dark.wall.b};
-  auto cam_dark = MakeLineCamera(c, world_, dark);
-  auto cam_light = MakeLineCamera(c, world_, light);
+  auto cam_dark = Make(c, dark);
+  auto cam_light = Make(c, light);
   Frame a, b;
   Rng rng(1);
   const Pose2 robot{0.4, 0.2, kPi / 2};
@@ -172,7 +179,7 @@ TEST_F(LineCameraTest, IrisHidesWhetherTheBackgroundIsLightOrDark) {
   EXPECT_NEAR(b.irradiance[32] / a.irradiance[32], 2.0, 0.05);
 }
 
-TEST_F(LineCameraTest, StripeContrastFallsSteadilyAsSpinSpeedRises) {
+TEST_P(LineCameraTest, StripeContrastFallsSteadilyAsSpinSpeedRises) {
   CameraParams c = Clean();
   auto cam = Make(c);
   const double dist = 0.5;
@@ -201,7 +208,7 @@ TEST_F(LineCameraTest, StripeContrastFallsSteadilyAsSpinSpeedRises) {
   EXPECT_GE(subframes_at_one_rev, 16) << dumps;
 }
 
-TEST_F(LineCameraTest, CloseBallFadesInWithDistance) {
+TEST_P(LineCameraTest, CloseBallFadesInWithDistance) {
   auto cam = Make(Clean());
   const Pose2 robot{0.4, 0.2, kPi / 2};
   Frame none;
@@ -224,7 +231,7 @@ TEST_F(LineCameraTest, CloseBallFadesInWithDistance) {
   EXPECT_GT(centre.back(), 4.0 * centre.front()) << dumps;
 }
 
-TEST_F(LineCameraTest, ShadedPatchDarkensWhatIsInIt) {
+TEST_P(LineCameraTest, ShadedPatchDarkensWhatIsInIt) {
   auto cam = Make(Clean());
   const Pose2 robot{0.4, 0.2, kPi / 2};
   const Vec2 ball(0.4, 0.5);
@@ -249,7 +256,7 @@ TEST_F(LineCameraTest, ShadedPatchDarkensWhatIsInIt) {
   EXPECT_GT(c.integration_s, b.integration_s);
 }
 
-TEST_F(LineCameraTest, StillMotionEqualsStillFrame) {
+TEST_P(LineCameraTest, StillMotionEqualsStillFrame) {
   auto cam = Make(CameraParams{});
   const Pose2 robot = FacingGoal(0.4);
   const Vec2 ball(0.55, 0.4);
@@ -262,7 +269,70 @@ TEST_F(LineCameraTest, StillMotionEqualsStillFrame) {
   EXPECT_EQ(a.pixels, b.pixels);
 }
 
-TEST_F(LineCameraTest, SameSeedSameBytesAndGoldenHash) {
+// All sub-frames of a blurred frame are drawn in one pass, each into its own band: the result
+// must be the mean of the same views rendered one by one as still frames.
+TEST_P(LineCameraTest, BlurredFrameIsTheMeanOfItsSubframesRenderedAlone) {
+  CameraParams c = Clean();
+  auto cam = Make(c);
+  const Pose2 robot = FacingGoal(0.4);
+  const Vec2 ball(0.62, 0.38);
+  for (double dps : {90.0, 360.0}) {
+    for (const Lighting& light : {Lighting{}, Lighting{1.0, {{ball, 0.05, 0.5, 0.01}}}}) {
+      const auto substeps = SpinSubsteps(robot, ball, dps, 0.2, 21);
+      Rng rng(17), replay(17);
+      Frame blurred;
+      cam->RenderMotion(substeps, true, light, rng, &blurred);
+      ASSERT_GT(blurred.subframes, 4);
+      const int n = blurred.subframes;
+      const double t1 = substeps.back().t_s, t0 = t1 - blurred.integration_s;
+      std::vector<double> mean(blurred.irradiance.size(), 0.0);
+      for (int k = 0; k < n; ++k) {
+        const double t = t0 + blurred.integration_s * (k + replay.Uniform()) / n;
+        const Vec2 b = BallAt(substeps, t);
+        Frame still;
+        Rng unused(1);
+        cam->Render(RobotAt(substeps, t), &b, light, unused, &still);
+        for (std::size_t i = 0; i < mean.size(); ++i) mean[i] += still.irradiance[i] / n;
+      }
+      for (std::size_t i = 0; i < mean.size(); ++i)
+        EXPECT_NEAR(blurred.irradiance[i], mean[i], 1e-6 + 1e-6 * mean[i])
+            << dps << " dps, pixel " << i << ", " << light.patches.size() << " patches";
+    }
+  }
+}
+
+// Cameras of different backends (or several of one) may share a thread: each rebinds its own
+// context, so interleaved frames equal those of a camera used alone.
+TEST_P(LineCameraTest, CamerasSharingAThreadDoNotDisturbEachOther) {
+  std::string why;
+  const GlBackend other = GetParam() == GlBackend::kEgl ? GlBackend::kOsMesa : GlBackend::kEgl;
+  CameraParams c = Clean();
+  auto alone = Make(c);
+  auto mine = Make(c);
+  std::unique_ptr<LineCamera> theirs;
+  if (RenderAvailable(other, &why)) {
+    CameraParams o = c;
+    o.gl = other;
+    o.output_pixels = 32;
+    theirs = MakeLineCamera(o, world_, SceneAppearance{});
+  }
+  Rng poses(5);
+  for (int i = 0; i < 6; ++i) {
+    const Pose2 robot{poses.Uniform(0.1, 0.7), poses.Uniform(0.1, 0.6), poses.Uniform(-kPi, kPi)};
+    const Vec2 ball(poses.Uniform(0.1, 0.7), poses.Uniform(0.1, 0.6));
+    const auto substeps = SpinSubsteps(robot, ball, 200.0, 0.2, 11);
+    Frame a, b, x;
+    Rng r1(i), r2(i), r3(i);
+    alone->RenderMotion(substeps, true, Lighting{}, r1, &a);
+    if (theirs) theirs->Render(robot, &ball, Lighting{}, r3, &x);
+    mine->RenderMotion(substeps, true, Lighting{}, r2, &b);
+    if (theirs) theirs->RenderMotion(substeps, true, Lighting{}, r3, &x);
+    EXPECT_EQ(a.pixels, b.pixels) << "frame " << i;
+    EXPECT_EQ(a.irradiance, b.irradiance) << "frame " << i;
+  }
+}
+
+TEST_P(LineCameraTest, SameSeedSameBytesAndGoldenHash) {
   CameraParams c;
   c.seed = 42;
   auto one = Make(c);
@@ -293,7 +363,7 @@ TEST_F(LineCameraTest, SameSeedSameBytesAndGoldenHash) {
       << "golden hash changed: 0x" << std::hex << hash_one.value();
 }
 
-TEST_F(LineCameraTest, DifferentCameraSeedsDifferInNonUniformityOnly) {
+TEST_P(LineCameraTest, DifferentCameraSeedsDifferInNonUniformityOnly) {
   CameraParams c1, c2;
   c1.seed = 1;
   c2.seed = 2;
@@ -306,6 +376,29 @@ TEST_F(LineCameraTest, DifferentCameraSeedsDifferInNonUniformityOnly) {
   b->Render(robot, nullptr, Lighting{}, r2, &fb);
   EXPECT_NE(fa.pixels, fb.pixels);
   EXPECT_EQ(fa.irradiance, fb.irradiance);
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, LineCameraTest,
+                         ::testing::Values(GlBackend::kOsMesa, GlBackend::kEgl),
+                         [](const ::testing::TestParamInfo<GlBackend>& param) {
+                           return std::string(GlBackendName(param.param));
+                         });
+
+TEST(LineCameraFactory, ParsesBackendNames) {
+  GlBackend b = GlBackend::kAuto;
+  for (GlBackend want : {GlBackend::kAuto, GlBackend::kOsMesa, GlBackend::kEgl}) {
+    ASSERT_TRUE(ParseGlBackend(GlBackendName(want), &b));
+    EXPECT_EQ(b, want);
+  }
+  EXPECT_FALSE(ParseGlBackend("opengl", &b));
+}
+
+TEST(LineCameraFactory, AutoPicksOsMesaWhenPresentElseEgl) {
+  std::string why;
+  if (!RenderAvailable(&why)) GTEST_SKIP() << why;
+  const world::WorldParams w;
+  auto cam = MakeLineCamera(CameraParams{}, w, SceneAppearance{});
+  EXPECT_STREQ(cam->name(), RenderAvailable(GlBackend::kOsMesa, &why) ? "osmesa" : "egl");
 }
 
 TEST(LineCameraFactory, RejectsBadOpticsNamingTheKey) {
@@ -328,17 +421,37 @@ TEST(LineCameraFactory, RejectsBadOpticsNamingTheKey) {
   }
 }
 
-TEST(LineCameraFactoryDeathTest, NoOsMesaSaysWhatToInstall) {
+// Without a library each backend says what to install; auto says both.
+TEST(LineCameraFactoryDeathTest, MissingLibrariesSayWhatToInstall) {
   GTEST_FLAG_SET(death_test_style, "threadsafe");
+  auto probe = [](const char* env, const char* path, GlBackend backend) {
+    setenv(env, path, 1);
+    std::string why;
+    const bool ok = RenderAvailable(backend, &why);
+    std::fputs(why.c_str(), stderr);
+    std::exit(ok ? 0 : 3);
+  };
+  EXPECT_EXIT(probe("EVOBALL_OSMESA_LIBRARY", "/nonexistent/libOSMesa.so.8", GlBackend::kOsMesa),
+              ::testing::ExitedWithCode(3), "libosmesa6");
+  EXPECT_EXIT(probe("EVOBALL_EGL_LIBRARY", "/nonexistent/libEGL.so.1", GlBackend::kEgl),
+              ::testing::ExitedWithCode(3), "libegl-mesa0");
   EXPECT_EXIT(
       {
         setenv("EVOBALL_OSMESA_LIBRARY", "/nonexistent/libOSMesa.so.8", 1);
-        std::string why;
-        const bool ok = RenderAvailable(&why);
-        std::fputs(why.c_str(), stderr);
-        std::exit(ok ? 0 : 3);
+        probe("EVOBALL_EGL_LIBRARY", "/nonexistent/libEGL.so.1", GlBackend::kAuto);
       },
-      ::testing::ExitedWithCode(3), "libosmesa6");
+      ::testing::ExitedWithCode(3), "libosmesa6.*libegl-mesa0");
+  // auto without OSMesa falls back to EGL
+  if (!RenderAvailable(GlBackend::kEgl, nullptr)) return;
+  EXPECT_EXIT(
+      {
+        setenv("EVOBALL_OSMESA_LIBRARY", "/nonexistent/libOSMesa.so.8", 1);
+        const world::WorldParams w;
+        auto cam = MakeLineCamera(CameraParams{}, w, SceneAppearance{});
+        std::fputs(cam->name(), stderr);
+        std::exit(4);
+      },
+      ::testing::ExitedWithCode(4), "egl");
 }
 
 }  // namespace

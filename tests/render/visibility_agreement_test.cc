@@ -31,9 +31,14 @@ Extent Covered(const std::vector<double>& coverage) {
   return e;
 }
 
-TEST(VisibilityAgreement, RenderedExtentsMatchComputeViewOn1000Poses) {
+class VisibilityAgreement : public ::testing::TestWithParam<GlBackend> {};
+
+TEST_P(VisibilityAgreement, RenderedExtentsMatchComputeViewOn1000Poses) {
+  std::string why;
+  if (!RenderAvailable(GetParam(), &why)) GTEST_SKIP() << why;
   const world::WorldParams world;
   CameraParams params;
+  params.gl = GetParam();
   auto cam = MakeLineCamera(params, world, SceneAppearance{});
   const double fov = world.robot.camera_fov_deg;
   const int n = world.robot.camera_pixels;
@@ -95,6 +100,12 @@ TEST(VisibilityAgreement, RenderedExtentsMatchComputeViewOn1000Poses) {
   std::printf("compared %d ball and %d goal extents; worst edge error %d and %d pixels\n",
               ball_checked, goal_checked, worst_ball, worst_goal);
 }
+
+INSTANTIATE_TEST_SUITE_P(Backends, VisibilityAgreement,
+                         ::testing::Values(GlBackend::kOsMesa, GlBackend::kEgl),
+                         [](const ::testing::TestParamInfo<GlBackend>& param) {
+                           return std::string(GlBackendName(param.param));
+                         });
 
 }  // namespace
 }  // namespace evoball::render

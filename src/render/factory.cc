@@ -1,0 +1,69 @@
+#include "render/factory.h"
+
+#include "core/error.h"
+#include "render/gl_camera.h"
+
+namespace evoball::render {
+
+bool RenderAvailable(std::string* why) { return RenderAvailable(GlBackend::kAuto, why); }
+
+bool RenderAvailable(GlBackend backend, std::string* why) {
+  std::string osmesa, egl;
+  switch (backend) {
+    case GlBackend::kOsMesa:
+      return OsMesaAvailable(why);
+    case GlBackend::kEgl:
+      return EglAvailable(why);
+    case GlBackend::kAuto:
+      break;
+  }
+  if (OsMesaAvailable(&osmesa) || EglAvailable(&egl)) return true;
+  if (why != nullptr) *why = osmesa + "; and " + egl;
+  return false;
+}
+
+const char* GlBackendName(GlBackend backend) noexcept {
+  switch (backend) {
+    case GlBackend::kOsMesa:
+      return "osmesa";
+    case GlBackend::kEgl:
+      return "egl";
+    case GlBackend::kAuto:
+      break;
+  }
+  return "auto";
+}
+
+bool ParseGlBackend(const std::string& text, GlBackend* backend) noexcept {
+  for (GlBackend b : {GlBackend::kAuto, GlBackend::kOsMesa, GlBackend::kEgl}) {
+    if (text == GlBackendName(b)) {
+      *backend = b;
+      return true;
+    }
+  }
+  return false;
+}
+
+std::unique_ptr<LineCamera> MakeLineCamera(const CameraParams& camera,
+                                           const world::WorldParams& world,
+                                           const SceneAppearance& appearance) {
+  try {
+    ValidateCamera(camera, world.robot);
+  } catch (const InputError& e) {
+    throw InputError(e.file(), e.line(), "camera." + e.key(), e.message());
+  }
+  switch (camera.gl) {
+    case GlBackend::kOsMesa:
+      return MakeOsMesaCamera(camera, world, appearance);
+    case GlBackend::kEgl:
+      return MakeEglCamera(camera, world, appearance);
+    case GlBackend::kAuto:
+      break;
+  }
+  std::string osmesa, egl;
+  if (OsMesaAvailable(&osmesa)) return MakeOsMesaCamera(camera, world, appearance);
+  if (EglAvailable(&egl)) return MakeEglCamera(camera, world, appearance);
+  throw RenderUnavailable(osmesa + "; and " + egl);
+}
+
+}  // namespace evoball::render

@@ -1,0 +1,116 @@
+#pragma once
+/// @file Internal to render/: the GL entry points the camera uses, the off-screen context
+/// interface (OSMesa or EGL surfaceless) and the context-independent GL camera. Includes GL
+/// headers, so nothing outside src/render includes it.
+
+#include <GL/gl.h>
+
+#include <memory>
+#include <string>
+
+#include "render/line_camera.h"
+#include "world/params.h"
+
+namespace evoball::render {
+
+/// The GL 1.x/3.0 functions the camera calls, all resolved from the loaded GL library.
+struct GlApi {
+  const GLubyte* (*GetString)(GLenum) = nullptr;                           ///< glGetString
+  GLenum (*GetError)() = nullptr;                                          ///< glGetError
+  void (*Viewport)(GLint, GLint, GLsizei, GLsizei) = nullptr;              ///< glViewport
+  void (*ClearColor)(GLfloat, GLfloat, GLfloat, GLfloat) = nullptr;        ///< glClearColor
+  void (*Clear)(GLbitfield) = nullptr;                                     ///< glClear
+  void (*Enable)(GLenum) = nullptr;                                        ///< glEnable
+  void (*Disable)(GLenum) = nullptr;                                       ///< glDisable
+  void (*DepthFunc)(GLenum) = nullptr;                                     ///< glDepthFunc
+  void (*ShadeModel)(GLenum) = nullptr;                                    ///< glShadeModel
+  void (*MatrixMode)(GLenum) = nullptr;                                    ///< glMatrixMode
+  void (*LoadIdentity)() = nullptr;                                        ///< glLoadIdentity
+  void (*EnableClientState)(GLenum) = nullptr;                             ///< glEnableClientState
+  void (*DisableClientState)(GLenum) = nullptr;                            ///< glDisableClientState
+  void (*VertexPointer)(GLint, GLenum, GLsizei, const void*) = nullptr;    ///< glVertexPointer
+  void (*ColorPointer)(GLint, GLenum, GLsizei, const void*) = nullptr;     ///< glColorPointer
+  void (*TexCoordPointer)(GLint, GLenum, GLsizei, const void*) = nullptr;  ///< glTexCoordPointer
+  void (*ActiveTexture)(GLenum) = nullptr;                                 ///< glActiveTexture
+  void (*ClientActiveTexture)(GLenum) = nullptr;  ///< glClientActiveTexture
+  void (*AlphaFunc)(GLenum, GLclampf) = nullptr;  ///< glAlphaFunc
+  /// glTexImage2D
+  void (*TexImage2D)(GLenum, GLint, GLint, GLsizei, GLsizei, GLint, GLenum, GLenum,
+                     const void*) = nullptr;
+  void (*DrawArrays)(GLenum, GLint, GLsizei) = nullptr;  ///< glDrawArrays
+  /// glReadPixels
+  void (*ReadPixels)(GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, void*) = nullptr;
+  void (*PixelStorei)(GLenum, GLint) = nullptr;              ///< glPixelStorei
+  void (*GenTextures)(GLsizei, GLuint*) = nullptr;           ///< glGenTextures
+  void (*DeleteTextures)(GLsizei, const GLuint*) = nullptr;  ///< glDeleteTextures
+  void (*BindTexture)(GLenum, GLuint) = nullptr;             ///< glBindTexture
+  /// glTexImage1D
+  void (*TexImage1D)(GLenum, GLint, GLint, GLsizei, GLint, GLenum, GLenum, const void*) = nullptr;
+  void (*TexParameteri)(GLenum, GLenum, GLint) = nullptr;         ///< glTexParameteri
+  void (*TexEnvi)(GLenum, GLenum, GLint) = nullptr;               ///< glTexEnvi
+  void (*GenFramebuffers)(GLsizei, GLuint*) = nullptr;            ///< glGenFramebuffers
+  void (*DeleteFramebuffers)(GLsizei, const GLuint*) = nullptr;   ///< glDeleteFramebuffers
+  void (*BindFramebuffer)(GLenum, GLuint) = nullptr;              ///< glBindFramebuffer
+  GLenum (*CheckFramebufferStatus)(GLenum) = nullptr;             ///< glCheckFramebufferStatus
+  void (*GenRenderbuffers)(GLsizei, GLuint*) = nullptr;           ///< glGenRenderbuffers
+  void (*DeleteRenderbuffers)(GLsizei, const GLuint*) = nullptr;  ///< glDeleteRenderbuffers
+  void (*BindRenderbuffer)(GLenum, GLuint) = nullptr;             ///< glBindRenderbuffer
+  /// glRenderbufferStorage
+  void (*RenderbufferStorage)(GLenum, GLenum, GLsizei, GLsizei) = nullptr;
+  /// glFramebufferRenderbuffer
+  void (*FramebufferRenderbuffer)(GLenum, GLenum, GLenum, GLuint) = nullptr;
+};
+
+/// Looks up one GL entry point by name (null when missing); user is the loader's state.
+using GlLookup = void* (*)(const char* name, void* user);
+
+/// Resolves every GlApi member through lookup; false (and *missing names the first absent
+/// function) when one is missing.
+bool ResolveGlApi(GlLookup lookup, void* user, GlApi* api, std::string* missing);
+
+/// An off-screen GL context owned by one camera. Several contexts (even of different kinds: they
+/// share Mesa's dispatch) may live on one thread; GlContext::Bind makes this one current unless
+/// it already is.
+class GlContext {
+ public:
+  virtual ~GlContext() = default;
+  /// Makes the context current on the calling thread when it is not already.
+  void Bind() noexcept;
+  /// The implementation's name ("osmesa", "egl").
+  virtual const char* name() const noexcept = 0;
+  /// What to install when something fails after the context was made.
+  virtual const char* install_hint() const noexcept = 0;
+
+ protected:
+  /// Makes the context current on the calling thread (unconditionally).
+  virtual void MakeCurrent() noexcept = 0;
+  /// Forgets this context as the thread's current one (call before destroying it); true when it
+  /// was current.
+  bool Unbound() noexcept;
+};
+
+/// A line camera drawing through an already made context and its GL functions (the context must
+/// offer GL 3.0 framebuffer objects and fixed-function vertex arrays). Throws RenderUnavailable
+/// when the GL set-up fails.
+std::unique_ptr<LineCamera> MakeGlCamera(std::unique_ptr<GlContext> context, const GlApi& gl,
+                                         const CameraParams& camera,
+                                         const world::WorldParams& world,
+                                         const SceneAppearance& appearance);
+
+/// OSMesa: a camera with its own context ($EVOBALL_OSMESA_LIBRARY or libOSMesa.so.8); throws
+/// RenderUnavailable with what to install.
+std::unique_ptr<LineCamera> MakeOsMesaCamera(const CameraParams& camera,
+                                             const world::WorldParams& world,
+                                             const SceneAppearance& appearance);
+/// True when libOSMesa loads with every entry point; otherwise *why says what to install.
+bool OsMesaAvailable(std::string* why);
+
+/// EGL surfaceless (EGL_MESA_platform_surfaceless): a camera with its own context
+/// ($EVOBALL_EGL_LIBRARY or libEGL.so.1); throws RenderUnavailable with what to install.
+std::unique_ptr<LineCamera> MakeEglCamera(const CameraParams& camera,
+                                          const world::WorldParams& world,
+                                          const SceneAppearance& appearance);
+/// True when a surfaceless EGL display initialises; otherwise *why says what to install.
+bool EglAvailable(std::string* why);
+
+}  // namespace evoball::render
