@@ -137,7 +137,8 @@ tasks::TrialSpec ReadTrialSpec(ConfigReader& section, const world::WorldParams& 
   section.Read("combination", &combination);
   const auto c = tasks::ParseCombination(combination);
   section.Require(c.has_value(), "combination",
-                  fmt::format("unknown combination '{}' (known: mean, min, median)", combination));
+                  fmt::format("unknown combination '{}' (known: mean, min, median, mean_of_min)",
+                              combination));
   spec.combination = *c;
   Vec2 ball = world.pitch.CentreSpot();
   std::vector<double> ball_m;

@@ -191,7 +191,8 @@ std::vector<std::pair<std::string, std::string>> BestTrajectoryFiles(
   std::vector<double> f;
   for (const auto& r : records) f.push_back(r.outcome.fitness);
   std::vector<double> scratch;
-  meta.fitness = tasks::CombineFitness(config.task.trials.combination, f, &scratch);
+  meta.fitness = tasks::CombineFitness(config.task.trials.combination, f, &scratch,
+                                       config.task.trials.repeats);
   return {{"best_trajectory.csv", FormatTrajectoryCsv(records, meta)},
           {"best_trials.csv", FormatTrialSummaryCsv(records, config.kind.task, meta)},
           {"best_trials.json", FormatTrajectoryJson(records, config.kind.task, meta, false)}};

@@ -26,13 +26,20 @@ std::uint32_t CommandToBits(const world::MotorCommand& command) noexcept {
 GpController::GpController(std::shared_ptr<const gp::Individual> individual, Module module)
     : owned_(std::move(individual)),
       individual_(owned_.get()),
-      terminals_(&ModuleTerminals(module)) {}
+      terminals_(&ModuleTerminals(module)) {
+  program_.Compile(individual_);
+}
 
 GpController::GpController(Module module) : terminals_(&ModuleTerminals(module)) {}
 
+void GpController::SetIndividual(const gp::Individual* individual) {
+  individual_ = individual;
+  program_.Compile(individual);
+}
+
 world::MotorCommand GpController::Act(const world::Observation& observation) noexcept {
   AssembleSensors(*terminals_, observation, &sensors_);
-  return BitsToCommand(gp::EvaluateControllerBits(*individual_, sensors_.values.data()));
+  return BitsToCommand(program_.Evaluate(sensors_.values.data(), sensors_.size));
 }
 
 std::shared_ptr<gp::PrimitiveSet> MakeModuleLanguage(Module module, int num_trees) {

@@ -1,13 +1,15 @@
 #pragma once
 /// @file Lee's controller (section 3.1.1): a module's sensor vector goes through 6 boolean
 /// trees; bits 0-2 give the left wheel's speed-level index (bit 0 most significant), bits 3-5
-/// the right's, into RobotParams::speed_levels. Act is noexcept and allocation-free.
+/// the right's, into RobotParams::speed_levels. Act is noexcept and allocation-free; the trees
+/// run as a compiled ControllerProgram.
 
 #include <cstdint>
 #include <memory>
 
 #include "gp/primitives.h"
 #include "gp/tree.h"
+#include "tasks/controller_program.h"
 #include "tasks/module.h"
 #include "world/backend.h"
 
@@ -44,15 +46,17 @@ class GpController final : public Controller {
   explicit GpController(Module module);
   /// Evaluates the 6 trees on the module's sensors.
   world::MotorCommand Act(const world::Observation& observation) noexcept override;
-  /// Points the controller at another individual of the same module (no allocation); the
+  /// Points the controller at another individual of the same module (null: none) and compiles
+  /// it (ControllerProgram; allocates only for a larger individual than any before); the
   /// individual must outlive its use.
-  void SetIndividual(const gp::Individual* individual) noexcept { individual_ = individual; }
+  void SetIndividual(const gp::Individual* individual);
 
  private:
   std::shared_ptr<const gp::Individual> owned_;
   const gp::Individual* individual_ = nullptr;
   const TerminalSet* terminals_;
   SensorVector sensors_;
+  ControllerProgram program_;
 };
 
 /// The controller language of a module: its sensor terminals, num_trees boolean trees.

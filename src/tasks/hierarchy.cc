@@ -196,22 +196,25 @@ HierarchicalController::HierarchicalController(std::vector<HierarchyNode> nodes,
     EVOBALL_CHECK(parents[i] == (i == root_ ? 0 : 1), "hierarchy is not a tree");
   current_.resize(n);
   terminals_.resize(n);
+  programs_.resize(n);
   for (int i = 0; i < n; ++i) {
     current_[i] = nodes_[i].individual.get();
     terminals_[i] = &ModuleTerminals(nodes_[i].module);
+    programs_[i].Compile(current_[i]);
   }
   active_ = root_;
 }
 
-void HierarchicalController::SetIndividual(int node, const gp::Individual* individual) noexcept {
+void HierarchicalController::SetIndividual(int node, const gp::Individual* individual) {
   current_[node] = individual;
+  programs_[node].Compile(individual);
 }
 
 world::MotorCommand HierarchicalController::Act(const world::Observation& observation) noexcept {
   int node = root_;
   while (true) {
     AssembleSensors(*terminals_[node], observation, &sensors_);
-    const std::uint32_t bits = gp::EvaluateControllerBits(*current_[node], sensors_.values.data());
+    const std::uint32_t bits = programs_[node].Evaluate(sensors_.values.data(), sensors_.size);
     const auto& children = nodes_[node].children;
     if (children.empty()) {
       active_ = node;

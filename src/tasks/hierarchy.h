@@ -70,8 +70,9 @@ class HierarchicalController final : public Controller {
   world::MotorCommand Act(const world::Observation& observation) noexcept override;
   /// Index of the primitive node that acted last.
   int active_primitive() const noexcept override { return active_; }
-  /// Points node i at another individual (the arbitrator being evolved); not owned.
-  void SetIndividual(int node, const gp::Individual* individual) noexcept;
+  /// Points node i at another individual (the arbitrator being evolved; not owned) and
+  /// compiles it (ControllerProgram).
+  void SetIndividual(int node, const gp::Individual* individual);
   /// The nodes.
   const std::vector<HierarchyNode>& nodes() const { return nodes_; }
 
@@ -79,6 +80,7 @@ class HierarchicalController final : public Controller {
   std::vector<HierarchyNode> nodes_;
   std::vector<const gp::Individual*> current_;
   std::vector<const TerminalSet*> terminals_;
+  std::vector<ControllerProgram> programs_;
   int root_;
   int active_ = 0;
   SensorVector sensors_;

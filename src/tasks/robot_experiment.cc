@@ -31,7 +31,7 @@ struct RobotExperiment::Worker {
   HierarchicalController* hierarchy = nullptr;
   std::unique_ptr<Evaluator> evaluator;
 
-  void Point(const gp::Individual* individual) noexcept {
+  void Point(const gp::Individual* individual) {
     if (single) single->SetIndividual(individual);
     if (hierarchy) hierarchy->SetIndividual(0, individual);
   }

@@ -7,7 +7,7 @@
 namespace evoball::tasks {
 namespace {
 
-constexpr std::array<std::string_view, 3> kCombinationNames{"mean", "min", "median"};
+constexpr std::array<std::string_view, 4> kCombinationNames{"mean", "min", "median", "mean_of_min"};
 
 TrajectoryPoint MakePoint(const world::Observation& obs, const world::MotorCommand& command,
                           int primitive, double fitness) {
@@ -70,9 +70,20 @@ void RunTrial(world::Backend& backend, Controller& controller, const world::Worl
 }
 
 double CombineFitness(Combination combination, const std::vector<double>& fitnesses,
-                      std::vector<double>* scratch) noexcept {
+                      std::vector<double>* scratch, int repeats) noexcept {
   if (fitnesses.empty()) return 0.0;
   switch (combination) {
+    case Combination::kMeanOfMin: {
+      const std::size_t group = static_cast<std::size_t>(std::max(1, repeats));
+      double sum = 0.0;
+      int groups = 0;
+      for (std::size_t i = 0; i < fitnesses.size(); i += group, ++groups) {
+        const std::size_t end = std::min(fitnesses.size(), i + group);
+        sum += *std::min_element(fitnesses.begin() + static_cast<std::ptrdiff_t>(i),
+                                 fitnesses.begin() + static_cast<std::ptrdiff_t>(end));
+      }
+      return sum / groups;
+    }
     case Combination::kMin:
       return *std::min_element(fitnesses.begin(), fitnesses.end());
     case Combination::kMedian: {
@@ -120,7 +131,7 @@ double Evaluator::Evaluate(Controller& controller, std::uint64_t run_seed, std::
       fitnesses_.push_back(record->outcome.fitness);
     }
   }
-  return CombineFitness(trials.combination, fitnesses_, &scratch_);
+  return CombineFitness(trials.combination, fitnesses_, &scratch_, trials.repeats);
 }
 
 bool Succeeded(Task task, const TrialOutcome& o) noexcept {

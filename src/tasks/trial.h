@@ -22,9 +22,12 @@ enum class Combination : int {
   kMean = 0,    ///< the thesis's choice (section 8.1)
   kMin = 1,     ///< the worst trial
   kMedian = 2,  ///< the median trial (mean of the two middle ones for an even count)
+  /// The worst repeat of each start, averaged over the starts: robust to the per-trial noise
+  /// the repeats sample, graded over the starts (docs/experiments.md, "Reliability").
+  kMeanOfMin = 3,
 };
 
-/// Stable name of a combination ("mean", "min", "median").
+/// Stable name of a combination ("mean", "min", "median", "mean_of_min").
 std::string_view CombinationName(Combination combination) noexcept;
 /// Parses a combination name; nullopt when unknown.
 std::optional<Combination> ParseCombination(std::string_view name) noexcept;
@@ -77,9 +80,11 @@ void RunTrial(world::Backend& backend, Controller& controller, const world::Worl
               const FitnessParams& fitness, const world::TrialStart& start, std::uint64_t seed,
               bool record_points, TrialRecord* record);
 
-/// Combines trial fitnesses; scratch is reused (no allocation once warm).
+/// Combines trial fitnesses (trial index = start x repeats + repeat; repeats matters only for
+/// kMeanOfMin, where a trailing partial group counts as one start); scratch is reused (no
+/// allocation once warm).
 double CombineFitness(Combination combination, const std::vector<double>& fitnesses,
-                      std::vector<double>* scratch) noexcept;
+                      std::vector<double>* scratch, int repeats = 1) noexcept;
 
 /// Evaluates controllers on a task with one backend: the per-worker evaluation state.
 class Evaluator {

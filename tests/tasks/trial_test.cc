@@ -45,7 +45,8 @@ TaskSpec HomingTask() {
 }
 
 TEST(TrialTest, CombinationNamesRoundTrip) {
-  for (Combination c : {Combination::kMean, Combination::kMin, Combination::kMedian})
+  for (Combination c :
+       {Combination::kMean, Combination::kMin, Combination::kMedian, Combination::kMeanOfMin})
     EXPECT_EQ(ParseCombination(CombinationName(c)), c);
   EXPECT_FALSE(ParseCombination("max").has_value());
 }
@@ -57,6 +58,18 @@ TEST(TrialTest, CombineFitness) {
   EXPECT_DOUBLE_EQ(CombineFitness(Combination::kMedian, f, &scratch), 3.5);
   f.push_back(2);
   EXPECT_DOUBLE_EQ(CombineFitness(Combination::kMedian, f, &scratch), 3.0);
+}
+
+TEST(TrialTest, MeanOfMinTakesEachStartsWorstRepeat) {
+  // 3 starts x 2 repeats: worst repeats 1, 3, 2 -> mean 2
+  const std::vector<double> f{4, 1, 3, 10, 2, 6};
+  std::vector<double> scratch;
+  EXPECT_DOUBLE_EQ(CombineFitness(Combination::kMeanOfMin, f, &scratch, 2), 2.0);
+  // one repeat per start: the plain mean; all trials one start: the min
+  EXPECT_DOUBLE_EQ(CombineFitness(Combination::kMeanOfMin, f, &scratch, 1), 26.0 / 6.0);
+  EXPECT_DOUBLE_EQ(CombineFitness(Combination::kMeanOfMin, f, &scratch, 6), 1.0);
+  // a trailing partial group counts as one start: min(4, 1, 3, 10) = 1, min(2, 6) = 2
+  EXPECT_DOUBLE_EQ(CombineFitness(Combination::kMeanOfMin, f, &scratch, 4), 1.5);
 }
 
 TEST(TrialTest, TrialSeedsAreDistinctPerCoordinate) {
