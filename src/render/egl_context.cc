@@ -163,7 +163,11 @@ class EglGlContext final : public GlContext {
   ~EglGlContext() override {
     const bool was_current = Unbound();
     std::lock_guard<std::mutex> lock(ContextMutex());
-    if (was_current) api_.MakeCurrent(api_.display, nullptr, nullptr, nullptr);
+    if (was_current) {
+      api_.BindApi(kOpenGlApi);
+      api_.MakeCurrent(api_.display, nullptr, nullptr, nullptr);
+    }
+    // Current on another thread (a worker that made and used it): EGL destroys it when released.
     api_.DestroyContext(api_.display, context_);
   }
   const char* name() const noexcept override { return "egl"; }
@@ -172,7 +176,9 @@ class EglGlContext final : public GlContext {
  protected:
   void MakeCurrent() noexcept override {
     // Release first: another context (OSMesa shares Mesa's dispatch) may have taken the thread
-    // since, and EGL skips re-binding a context it believes current.
+    // since, and EGL skips re-binding a context it believes current. The release applies to the
+    // thread's bound API, so bind desktop GL first (the default on a new thread is GLES).
+    api_.BindApi(kOpenGlApi);
     api_.MakeCurrent(api_.display, nullptr, nullptr, nullptr);
     api_.MakeCurrent(api_.display, nullptr, nullptr, context_);
   }

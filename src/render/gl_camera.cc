@@ -218,14 +218,9 @@ class GlCamera final : public LineCamera {
     Coverage(pose, &ball, SceneObject::kGoal, 30.0, &coverage);
   }
 
-  ~GlCamera() override {
-    context_->Bind();
-    gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
-    gl_.DeleteFramebuffers(static_cast<GLsizei>(fbos_.size()), fbos_.data());
-    gl_.DeleteRenderbuffers(static_cast<GLsizei>(renderbuffers_.size()), renderbuffers_.data());
-    gl_.DeleteTextures(1, &texture_);
-    gl_.DeleteTextures(1, &disc_texture_);
-  }
+  // No GL calls here: destroying the context frees its framebuffers and textures, and the
+  // camera may be destroyed on a thread other than the one that used it (dataset workers).
+  ~GlCamera() override = default;
 
   void Render(const Pose2& robot, const Vec2* ball, const Lighting& lighting, Rng& rng,
               Frame* out) noexcept override {

@@ -10,6 +10,7 @@
 #include <memory>
 #include <numeric>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "core/error.h"
@@ -376,6 +377,35 @@ TEST_P(LineCameraTest, DifferentCameraSeedsDifferInNonUniformityOnly) {
   b->Render(robot, nullptr, Lighting{}, r2, &fb);
   EXPECT_NE(fa.pixels, fb.pixels);
   EXPECT_EQ(fa.irradiance, fb.irradiance);
+}
+
+// Dataset workers make and use a camera on their own thread; it is destroyed on the main thread
+// after the worker has ended. Frames equal those of a camera on the main thread.
+TEST_P(LineCameraTest, CameraMadeAndUsedOnAWorkerThreadMatchesTheMainThread) {
+  const Pose2 robot = FacingGoal(0.35);
+  const Vec2 ball(0.6, 0.33);
+  const auto substeps = SpinSubsteps(robot, ball, 300.0, 0.2, 11);
+  auto main_camera = Make(CameraParams{});
+  Frame want, want_blur;
+  Rng r1(3);
+  main_camera->Render(robot, &ball, Lighting{}, r1, &want);
+  main_camera->RenderMotion(substeps, true, Lighting{}, r1, &want_blur);
+  std::unique_ptr<LineCamera> worker_camera;
+  Frame got, got_blur;
+  std::thread worker([&] {
+    worker_camera = Make(CameraParams{});
+    Rng r2(3);
+    worker_camera->Render(robot, &ball, Lighting{}, r2, &got);
+    worker_camera->RenderMotion(substeps, true, Lighting{}, r2, &got_blur);
+  });
+  worker.join();
+  EXPECT_EQ(want.pixels, got.pixels);
+  EXPECT_EQ(want_blur.pixels, got_blur.pixels);
+  worker_camera.reset();
+  Frame again;
+  Rng r3(3);
+  main_camera->Render(robot, &ball, Lighting{}, r3, &again);  // the main camera is unharmed
+  EXPECT_EQ(want.pixels, again.pixels);
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, LineCameraTest,
