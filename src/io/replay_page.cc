@@ -13,6 +13,7 @@
 #include "io/render_config.h"
 #include "io/world_config.h"
 #include "render/factory.h"
+#include "world/visibility.h"
 
 namespace evoball::io {
 namespace {
@@ -258,10 +259,13 @@ constexpr std::string_view kViewerScript = R"JS(
         'robot  x ' + fmt(t.x[kk] * 1000, 1) + ' mm  y ' + fmt(t.y[kk] * 1000, 1) +
         ' mm\n       heading ' + fmt(t.th[kk] * 180 / Math.PI, 1) + '\u00b0\n' +
         'ball   x ' + fmt(t.bx[kk] * 1000, 1) + ' mm  y ' + fmt(t.by[kk] * 1000, 1) + ' mm\n' +
-        '\nvirtual sensors\n' +
-        '  ball detector   ' + fmt(t.bd[kk], 0) + '\n' +
-        '  goal detector   ' + fmt(t.gd[kk], 0) + '\n' +
-        '  ball position   ' + fmt(t.bp[kk], 3) + '\n' +
+        '\nvirtual sensors  (geometry)\n' +
+        '  ball detector   ' + fmt(t.bd[kk], 0) + '      ' + (t.gb[kk] ? 'seen' : '-') +
+            ((t.bd[kk] > 0.5) !== (t.gb[kk] > 0) ? '  \u2260' : '') + '\n' +
+        '  goal detector   ' + fmt(t.gd[kk], 0) + '      ' + (t.gg[kk] ? 'seen' : '-') +
+            ((t.gd[kk] > 0.5) !== (t.gg[kk] > 0) ? '  \u2260' : '') + '\n' +
+        '  ball position   ' + fmt(t.bp[kk], 3) + '  ' + fmt(t.gp[kk], 3) + '\n' +
+        '  image class ' + D.classes[t.cls[kk]].replace(/ /g, '\n    ') + '\n' +
         'IR 0-3  ' + ir.slice(0, 4).join(' ') + '\nIR 4-7  ' + ir.slice(4).join(' ') + '\n' +
         '\nmotor command\n' +
         '  left  level ' + t.l[kk] + ' (' + fmt(lv(t.l[kk]), 0) + ' mm/s)\n' +
@@ -474,6 +478,9 @@ std::string ReplayViewerHtml(const std::vector<ReplayTrack>& tracks,
   data += ",\"speed_levels_mps\":" + Array(world::kNumSpeedLevels, [&](std::size_t i) {
             return Num(world.robot.LevelSpeed(static_cast<int>(i)), 6);
           });
+  data += ",\"classes\":" + Array(world::NumImageClasses(), [](std::size_t i) {
+            return JsonString(world::ImageClassName(static_cast<int>(i)));
+          });
   data += ",\"tracks\":[";
   for (std::size_t ti = 0; ti < tracks.size(); ++ti) {
     const ReplayTrack& tk = tracks[ti];
@@ -538,6 +545,24 @@ std::string ReplayViewerHtml(const std::vector<ReplayTrack>& tracks,
       data +=
           ",\"prim\":" + Array(n, [&](std::size_t i) { return std::to_string(pts[i].primitive); });
       data += ",\"fit\":" + Array(n, [&](std::size_t i) { return Num(pts[i].fitness, 3); });
+      std::vector<world::CameraView> views(n);
+      for (std::size_t i = 0; i < n; ++i)
+        views[i] = world::ComputeView(world, pts[i].robot, &pts[i].ball);
+      data += ",\"gb\":" + Array(n, [&](std::size_t i) {
+                return std::string(world::ImageClassPartsOf(views[i].image_class).ball !=
+                                           world::EdgeState::kNone
+                                       ? "1"
+                                       : "0");
+              });
+      data += ",\"gg\":" + Array(n, [&](std::size_t i) {
+                return std::string(world::ImageClassPartsOf(views[i].image_class).goal !=
+                                           world::EdgeState::kNone
+                                       ? "1"
+                                       : "0");
+              });
+      data += ",\"gp\":" + Array(n, [&](std::size_t i) { return Num(views[i].ball_position, 3); });
+      data += ",\"cls\":" +
+              Array(n, [&](std::size_t i) { return std::to_string(views[i].image_class); });
       data += ",\"cam\":\"" + (tk.frame_pixels ? Base64(tk.frames[r]) : std::string()) + "\"}";
     }
     data += "]}";

@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "core/hash.h"
 #include "render/factory.h"
+#include "world/visibility.h"
 
 namespace evoball::io {
 namespace {
@@ -115,6 +116,7 @@ TEST(ReplayPageTest, PageIsSelfContainedAndCarriesTheTrajectories) {
   EXPECT_EQ(d["tracks"][1]["backend"], "bullet");
   EXPECT_EQ(d["tracks"][1]["label"], "bullet side");
   EXPECT_EQ(d["tracks"][0]["pixels"], 16);
+  EXPECT_EQ(d["classes"].size(), static_cast<std::size_t>(world::NumImageClasses()));
   for (int k = 0; k < 2; ++k) {
     const auto& trials = d["tracks"][k]["trials"];
     ASSERT_EQ(trials.size(), 2u);
@@ -129,6 +131,13 @@ TEST(ReplayPageTest, PageIsSelfContainedAndCarriesTheTrajectories) {
         EXPECT_EQ(trials[t]["l"][i].get<int>(), 6);
       }
       EXPECT_EQ(trials[t]["cam"].get<std::string>(), Base64(tracks[k].frames[t]));
+      // Geometric ground truth beside the sensors: facing the ball and the goal along +x.
+      EXPECT_EQ(trials[t]["gb"][0], 1);
+      EXPECT_EQ(trials[t]["gg"][0], 1);
+      if (t == 0) {
+        EXPECT_NEAR(trials[t]["gp"][0].get<double>(), 0.5, 1e-3);
+      }
+      EXPECT_GE(trials[t]["cls"][0].get<int>(), 0);
     }
   }
 }
@@ -196,7 +205,7 @@ TEST(ReplayPageTest, GoldenHash) {
   const std::string html = FormatReplayPage(Tracks(true), world::WorldParams{}, ReplayOptions{});
   Fnv1a h;
   h.Add(html);
-  EXPECT_EQ(h.value(), 0x7e0fb9bafd72755bULL)
+  EXPECT_EQ(h.value(), 0xe32aea0c5cf58adfULL)
       << std::hex << h.value() << " (" << std::dec << html.size() << " bytes)";
 }
 
