@@ -363,9 +363,30 @@ std::vector<std::string> ReportTrajectoryFiles(const std::string& dir, ReportKin
     return dash == std::string::npos ? f : f.substr(0, dash);
   };
   const std::string first = controller(files.front());
-  std::vector<std::string> out;
+  std::vector<std::string> mine;
   for (const std::string& f : files)
-    if (controller(f) == first) out.push_back(Join(tdir, f));
+    if (controller(f) == first) mine.push_back(f);
+  // Backends in the order trials.csv lists them (the "from" side first), else by name.
+  std::vector<std::string> order;
+  const std::string trials = Join(dir, "trials.csv");
+  if (FileExists(trials)) {
+    const CsvTable t = ParseCsvTable(ReadFile(trials), trials);
+    const auto col = std::find(t.header.begin(), t.header.end(), "backend");
+    if (col != t.header.end())
+      for (const auto& row : t.rows) {
+        const std::string& b = row[col - t.header.begin()];
+        if (std::find(order.begin(), order.end(), b) == order.end()) order.push_back(b);
+      }
+  }
+  const auto rank = [&](const std::string& f) {
+    const std::size_t dash = f.rfind('-');
+    const std::string backend = f.substr(dash + 1, f.size() - dash - 1 - 4);  // without ".csv"
+    return static_cast<std::size_t>(std::find(order.begin(), order.end(), backend) - order.begin());
+  };
+  std::stable_sort(mine.begin(), mine.end(),
+                   [&](const std::string& a, const std::string& b) { return rank(a) < rank(b); });
+  std::vector<std::string> out;
+  for (const std::string& f : mine) out.push_back(Join(tdir, f));
   return out;
 }
 

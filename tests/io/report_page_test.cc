@@ -158,7 +158,8 @@ TEST(ReportPageTest, StudyReport) {
                   "# Transfer study\n\n- config: `configs/ball_homing.yaml`, seed 7\n\n| a | b |\n"
                   "|---|---|\n| 1 | 2 |\n");
   WriteFileAtomic(study / "controllers.csv", "controller,from_mean\nx.sexpr,150.5\n");
-  WriteFileAtomic(study / "trials.csv", "controller,backend,fitness\nx.sexpr,lut,150\n");
+  WriteFileAtomic(study / "trials.csv",
+                  "controller,backend,fitness\nx.sexpr,lut,150\nx.sexpr,bullet,140\n");
   EnsureDirectory(study / "trajectories");
   WriteFileAtomic(study / "trajectories/a-lut.csv", TrajectoryCsv("lut"));
   WriteFileAtomic(study / "trajectories/a-bullet.csv", TrajectoryCsv("bullet"));
@@ -167,8 +168,8 @@ TEST(ReportPageTest, StudyReport) {
   ASSERT_EQ(kind, ReportKind::kStudy);
   const std::vector<std::string> files = ReportTrajectoryFiles(study.path(), kind);
   ASSERT_EQ(files.size(), 2u);
-  EXPECT_EQ(files[0], study / "trajectories/a-bullet.csv");
-  EXPECT_EQ(files[1], study / "trajectories/a-lut.csv");
+  EXPECT_EQ(files[0], study / "trajectories/a-lut.csv");  // trials.csv lists lut first
+  EXPECT_EQ(files[1], study / "trajectories/a-bullet.csv");
   EXPECT_EQ(ReportConfigPath(study.path(), kind), "configs/ball_homing.yaml");
   std::vector<ReplayTrack> tracks(2);
   for (int i = 0; i < 2; ++i) tracks[i].trajectory = LoadTrajectory(files[i]);
