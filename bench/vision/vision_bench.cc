@@ -4,11 +4,13 @@
 // and running a trained sensor on a batch of images (evaluations per second, one by one through
 // Sensor::Raw and as a batch through gp::EvaluateClassifierBatch). The dataset is the default
 // config's (configs/datasets/default.yaml, seed 1), rendered once in memory before timing.
-// Times are CPU seconds of the process (one thread; steadier than wall time on a shared machine).
+// Times are CPU seconds of the whole process (rendering runs on a pool thread; CPU time is
+// steadier than wall time on a shared machine).
 // LP_NUM_THREADS=0 (llvmpipe on the calling thread) is set unless already given.
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <memory>
 #include <string>
@@ -62,13 +64,13 @@ void BM_DatasetPlan(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(images) * static_cast<double>(state.iterations()),
                          benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_DatasetPlan)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DatasetPlan)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
 
 // Rendering the first state.range(0) planned images at 64/32/16 pixels on one thread.
 void BM_DatasetRender(benchmark::State& state) {
   const DatasetConfig config = DefaultConfig();
   Plan plan = MakePlan(config, world::WorldParams{});
-  plan.records.resize(static_cast<std::size_t>(state.range(0)));
+  plan.records.resize(std::min(plan.records.size(), static_cast<std::size_t>(state.range(0))));
   plan.splits.clear();
   const FrameRendererFactory factory = CameraFactory();
   for (auto _ : state) {
@@ -76,10 +78,14 @@ void BM_DatasetRender(benchmark::State& state) {
     benchmark::DoNotOptimize(d.images[0].data());
   }
   state.counters["images_per_s"] = benchmark::Counter(
-      static_cast<double>(state.range(0)) * static_cast<double>(state.iterations()),
+      static_cast<double>(plan.records.size()) * static_cast<double>(state.iterations()),
       benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_DatasetRender)->Arg(2000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DatasetRender)
+    ->Arg(2000)
+    ->Arg(14000)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime();
 
 // One training run of the shipped config at the Done-when-3 size: population 1,000, all 50
 // generations (no early stop), 1,000 training images, 1,000 validation images, no baselines.
@@ -102,9 +108,11 @@ void BM_TrainSensor(benchmark::State& state, const char* config_file) {
 }
 BENCHMARK_CAPTURE(BM_TrainSensor, ball_detector, "configs/sensors/ball_detector.yaml")
     ->Unit(benchmark::kSecond)
+    ->MeasureProcessCPUTime()
     ->Iterations(1);
 BENCHMARK_CAPTURE(BM_TrainSensor, goal_detector, "configs/sensors/goal_detector.yaml")
     ->Unit(benchmark::kSecond)
+    ->MeasureProcessCPUTime()
     ->Iterations(1);
 
 // The shipped trained ball detector on every test image, one Sensor::Raw call per image.
@@ -122,7 +130,7 @@ void BM_SensorRaw(benchmark::State& state) {
       static_cast<double>(test->indices.size()) * static_cast<double>(state.iterations()),
       benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_SensorRaw)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SensorRaw)->Unit(benchmark::kMicrosecond)->MeasureProcessCPUTime();
 
 // The same sensor on the same images as one struct-of-arrays batch (how training scores trees).
 void BM_SensorBatch(benchmark::State& state) {
@@ -150,7 +158,7 @@ void BM_SensorBatch(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(n) * static_cast<double>(state.iterations()),
                          benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_SensorBatch)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SensorBatch)->Unit(benchmark::kMicrosecond)->MeasureProcessCPUTime();
 
 }  // namespace
 }  // namespace evoball::vision

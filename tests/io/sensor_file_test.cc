@@ -155,3 +155,22 @@ TEST(ShippedSensors, LoadByNameAndTheirTablesLoadIntoTheLutFormat) {
 
 }  // namespace
 }  // namespace evoball::io
+
+namespace evoball::io {
+namespace {
+
+TEST(ShippedSensors, TheTrainedSensorsHomingConfigUsesTheirTables) {
+  ConfigReader root = ConfigReader::FromFile("configs/ball_homing_trained_sensors.yaml");
+  ConfigReader section = root.Child("sensor_tables");
+  const SensorTablePaths paths = ReadSensorTablePaths(section);
+  EXPECT_EQ(paths.ball_detector, "data/sensors/trained/ball_detector_table.yaml");
+  EXPECT_EQ(paths.goal_detector, "data/sensors/trained/goal_detector_table.yaml");
+  EXPECT_EQ(paths.ball_position, "data/sensors/trained/ball_position_table.yaml");
+  const auto tables = LoadSensorCharacterisation(paths);
+  ASSERT_NE(tables, nullptr);
+  EXPECT_NE(tables->ball_detector.provenance.find("evoball sensor characterise"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace evoball::io
