@@ -123,8 +123,9 @@ constexpr int kBallGrid = 3;
 constexpr int kBallVertices = kBallGrid * kBallGrid * 4;  // quads
 constexpr int kDiscTexels = 512;
 constexpr int kCoverageRows = 64;
-// A quad clipped by the two planes of the vertical field has at most 6 corners: 4 triangles.
-constexpr int kClippedPerQuad = 12;
+// Clipped by the two planes of the vertical field, a quad has at most 6 corners (4 triangles)
+// and a triangle 5 (3 triangles): a quad clipped as two triangles gives at most 18 vertices.
+constexpr int kClippedPerQuad = 18;
 
 // One view to draw: camera and ball.
 struct View {
@@ -555,8 +556,8 @@ class GlCamera final : public LineCamera {
 
   // Transforms quads (4 corners each, a convex polygon) by m, drops those wholly outside one
   // side plane, clips the rest to |y| <= w, maps them into band k of n and writes them to out as
-  // triangle fans (white: grey 1 for coverage); returns the vertex count written. An unclipped
-  // quad a-b-c-d gives the triangles a-b-c and a-c-d.
+  // triangles (white: grey 1 for coverage); returns the vertex count written (at most
+  // kClippedPerQuad per quad). An unclipped quad a-b-c-d gives the triangles a-b-c and a-c-d.
   static int EmitQuads(std::span<const SceneVertex> quads, const Eigen::Matrix4d& m, int k, int n,
                        bool white, GlVertex* out) noexcept {
     const double band_scale = 1.0 / n, band_shift = static_cast<double>(2 * k + 1 - n) / n;
@@ -592,13 +593,27 @@ class GlCamera final : public LineCamera {
         for (int i : {0, 1, 2, 0, 2, 3}) put(poly[i]);
         continue;
       }
-      ClipVertex half[5], clipped[6];
-      const int h = ClipPlane(poly, 4, 1.0, half);
-      const int p = ClipPlane(half, h, -1.0, clipped);
-      for (int i = 1; i + 1 < p; ++i) {
-        put(clipped[0]);
-        put(clipped[i]);
-        put(clipped[i + 1]);
+      // A quad of one grey (walls, floor, goal: their texture coordinates are affine on the
+      // plane) is clipped whole; a shaded one (a ball cell) triangle by triangle, so that its
+      // colours interpolate over the same two triangles a-b-c and a-c-d as when unclipped.
+      const bool flat = poly[0].grey == poly[1].grey && poly[0].grey == poly[2].grey &&
+                        poly[0].grey == poly[3].grey;
+      auto clip = [&](const ClipVertex* corners, int n_corners) {
+        ClipVertex half[5], clipped[6];
+        const int h = ClipPlane(corners, n_corners, 1.0, half);
+        const int p = ClipPlane(half, h, -1.0, clipped);
+        for (int i = 1; i + 1 < p; ++i) {
+          put(clipped[0]);
+          put(clipped[i]);
+          put(clipped[i + 1]);
+        }
+      };
+      if (flat) {
+        clip(poly, 4);
+      } else {
+        const ClipVertex second[3] = {poly[0], poly[2], poly[3]};
+        clip(poly, 3);
+        clip(second, 3);
       }
     }
     return count;
