@@ -86,17 +86,25 @@ int RunBenchTasks(const BenchTasksOptions& o) {
   auto exp = Load(o.config);
   const world::TrialStart start = exp->config().task.trials.starts[0];
 
-  // GP controller, all sensors on (IR and odometry noise, characterised virtual sensors).
-  Rng rng(42);
-  auto individual =
-      std::make_shared<gp::Individual>(gp::GenerateIndividual(*exp->primitives(), 8, false, rng));
-  tasks::GpController gp_controller(individual, exp->config().kind.module);
+  // GP controllers, all sensors on (IR and odometry noise, characterised virtual sensors): a
+  // random grow tree of depth 8 (348 nodes, larger than any evolved best-of-run) and of depth 5
+  // (88 nodes, about the size of the largest evolved ones, 18-94 nodes).
   io::ConfigReader root = io::ConfigReader::FromFile(o.config);
   io::BackendSetup setup = io::ReadBackendSetup(root, "lut");
   auto backend = setup.factory();
-  std::vector<double> gp_rates;
-  for (int r = 0; r < o.repetitions; ++r)
-    gp_rates.push_back(StepsPerSecond(*backend, gp_controller, start, steps));
+  std::vector<int> sizes;
+  std::vector<double> gp_medians;
+  for (int depth : {8, 5}) {
+    Rng rng(42);
+    auto individual = std::make_shared<gp::Individual>(
+        gp::GenerateIndividual(*exp->primitives(), depth, false, rng));
+    tasks::GpController gp_controller(individual, exp->config().kind.module);
+    std::vector<double> gp_rates;
+    for (int r = 0; r < o.repetitions; ++r)
+      gp_rates.push_back(StepsPerSecond(*backend, gp_controller, start, steps));
+    sizes.push_back(individual->Size());
+    gp_medians.push_back(Median(gp_rates));
+  }
 
   // the plain scene: IR only, no virtual sensors, a reactive controller.
   auto plain_model = io::MakeRobotModel(setup.world, io::TablePaths{}, {});
@@ -124,8 +132,9 @@ int RunBenchTasks(const BenchTasksOptions& o) {
 
   fmt::print("evoball bench tasks ({}; one thread, thread CPU time; medians of {} repetitions)\n",
              o.config, o.repetitions);
-  fmt::print("  GP controller ({} nodes), all sensors on: {:.3g} control steps/s\n",
-             individual->Size(), Median(gp_rates));
+  for (std::size_t k = 0; k < sizes.size(); ++k)
+    fmt::print("  GP controller ({} nodes), all sensors on: {:.3g} control steps/s\n", sizes[k],
+               gp_medians[k]);
   fmt::print("  plain scene, IR only, reactive controller: {:.3g} control steps/s\n",
              Median(plain_rates));
   fmt::print("  whole {} run (seeds 1..{}): median {:.2f} CPU s per run (best fitness", exp->name(),
