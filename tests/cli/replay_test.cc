@@ -70,6 +70,11 @@ TEST(ReplayCliTest, BadInputExitsTwoAndWritesNothing) {
   EXPECT_FALSE(std::filesystem::exists(dir / "page.html"));
   r = RunEvoball({"replay", dir / "missing.csv", "--html", dir / "page.html"}, dir.path());
   EXPECT_EQ(r.exit_code, 2);
+  r = RunEvoball(
+      {"replay", dir / "old.csv", "--html", dir / "page.html", "--label", "a", "--label", "b"},
+      dir.path());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--label"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "page.html"));
   std::filesystem::create_directory(dir / "empty");
   r = RunEvoball({"report", dir / "empty", "--html", dir / "report.html"}, dir.path());
@@ -99,6 +104,21 @@ TEST(ReplayCliTest, ReportOfARunAndOfAStudy) {
   const std::string study = Slurp(dir / "study.html");
   EXPECT_NE(study.find("<h2>controllers.csv</h2>"), std::string::npos);
   EXPECT_NE(study.find("Sim2Real correlation"), std::string::npos);
+
+  // A transfer folder with trajectories: the controller in both backends, the from side first.
+  r = RunEvoball({"transfer", kController, "--config", kConfig, "--from", "lut", "--to", "bullet",
+                  "--trials", "1", "--seed", "3", "--out", dir / "transfer"},
+                 dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = RunEvoball({"report", dir / "transfer", "--html", dir / "transfer.html", "--no-camera"},
+                 dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("study report, 2 trajectories"), std::string::npos) << r.out;
+  const nlohmann::json d = PageData(Slurp(dir / "transfer.html"));
+  ASSERT_EQ(d["tracks"].size(), 2u);
+  EXPECT_EQ(d["tracks"][0]["backend"], "lut");
+  EXPECT_EQ(d["tracks"][1]["backend"], "bullet");
+  EXPECT_EQ(d["tracks"][1]["trials"].size(), 8u);
 }
 
 }  // namespace
