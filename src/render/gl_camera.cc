@@ -2,8 +2,9 @@
 // motion-blurred one) is transformed to clip space on the CPU and clipped to the vertical field,
 // then mapped into its own band of rows of one float framebuffer, so a whole blurred frame is
 // three draw calls (untextured walls and floor, the striped goal, the ball impostors) and one
-// read-back however many sub-frames it has: llvmpipe's cost per draw call was what made blurred
-// frames slow. The GL pipeline itself runs with identity matrices.
+// read-back however many sub-frames it has (llvmpipe's work per draw call and its drawn,
+// scissored clears were what made blurred frames slow; docs/camera.md, Speed). The GL pipeline
+// itself runs with identity matrices.
 
 #include "render/gl_camera.h"
 
