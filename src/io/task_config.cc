@@ -140,6 +140,12 @@ tasks::TrialSpec ReadTrialSpec(ConfigReader& section, const world::WorldParams& 
                   fmt::format("unknown combination '{}' (known: mean, min, median, mean_of_min)",
                               combination));
   spec.combination = *c;
+  section.Read("select_candidates", &spec.select_candidates);
+  section.Require(spec.select_candidates >= 0 && spec.select_candidates <= 100000,
+                  "select_candidates", "must be in [0, 100000] (0: no re-evaluation)");
+  section.Read("select_repeats", &spec.select_repeats);
+  section.Require(spec.select_repeats >= 1 && spec.select_repeats <= 10000, "select_repeats",
+                  "must be in [1, 10000]");
   Vec2 ball = world.pitch.CentreSpot();
   std::vector<double> ball_m;
   section.Read("ball_m", &ball_m);

@@ -34,6 +34,13 @@ class Experiment {
   virtual double MaxFitness() const = 0;
   /// A one-line human summary of an individual (e.g. "64/64 hits, 37 nodes").
   virtual std::string Summary(const gp::Individual& individual) = 0;
+  /// The best-of-run to deliver once the run is over. Default: evolution.Best() (the highest
+  /// fitness of any single evaluation). Noisy tasks may re-evaluate final candidates instead
+  /// (RobotExperiment with `trials.select_candidates`); seed is the run seed.
+  virtual gp::Individual SelectBestOfRun(const gp::Evolution& evolution, std::uint64_t seed) {
+    (void)seed;
+    return evolution.Best();
+  }
   /// Extra files for the run folder about the best individual: (file name, content) pairs,
   /// written by io. Default: none.
   virtual std::vector<std::pair<std::string, std::string>> BestArtifacts(

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "core/error.h"
 
 namespace evoball::tasks {
@@ -105,6 +107,47 @@ double RobotExperiment::EvaluateRecorded(const gp::Individual& individual, std::
   const double f = evaluator.Evaluate(*controller, seed, 0, 0, records);
   if (outcomes) *outcomes = evaluator.outcomes();
   return f;
+}
+
+gp::Individual RobotExperiment::SelectBestOfRun(const gp::Evolution& evolution,
+                                                std::uint64_t seed) {
+  const int n = config_.task.trials.select_candidates;
+  if (n <= 0) return evolution.Best();
+  // candidates: the run's best, then the final population by fitness (stable), distinct trees
+  std::vector<const gp::Individual*> members;
+  for (int i = 0; i < evolution.num_islands(); ++i)
+    for (const gp::Individual& m : evolution.Population(i)) members.push_back(&m);
+  std::stable_sort(
+      members.begin(), members.end(),
+      [](const gp::Individual* a, const gp::Individual* b) { return a->fitness > b->fitness; });
+  std::vector<const gp::Individual*> candidates{&evolution.Best()};
+  for (const gp::Individual* m : members) {
+    if (static_cast<int>(candidates.size()) >= n) break;
+    bool seen = false;
+    for (const gp::Individual* c : candidates) seen = seen || c->SameTrees(*m);
+    if (!seen) candidates.push_back(m);
+  }
+  TaskSpec task = config_.task;
+  task.trials.repeats = std::max(1, task.trials.select_repeats);
+  auto backend = backends_();
+  auto controller = MakeController(nullptr);
+  auto* single = dynamic_cast<GpController*>(controller.get());
+  auto* hierarchy = dynamic_cast<HierarchicalController*>(controller.get());
+  Evaluator evaluator(*backend, config_.world, task);
+  int chosen = 0;
+  double chosen_fitness = 0.0;
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
+    if (single) single->SetIndividual(candidates[k]);
+    if (hierarchy) hierarchy->SetIndividual(0, candidates[k]);
+    const double f = evaluator.Evaluate(*controller, seed, kSelectionGeneration, k);
+    if (k == 0 || f > chosen_fitness) {
+      chosen = static_cast<int>(k);
+      chosen_fitness = f;
+    }
+  }
+  gp::Individual best = *candidates[chosen];
+  best.fitness = chosen_fitness;
+  return best;
 }
 
 std::string DescribeVerdicts(Task task, const Verdicts& v, int steps) {

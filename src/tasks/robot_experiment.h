@@ -70,6 +70,13 @@ class RobotExperiment final : public Experiment {
   double MaxFitness() const override { return config_.task.fitness.steps; }
   /// "homing: 24/24 trials reached the ball, mean 171.3 of 200".
   std::string Summary(const gp::Individual& individual) override;
+  /// With trials.select_candidates = n > 0: the run's best and the fittest distinct members of
+  /// the final population, n in all, each re-evaluated on every start x trials.select_repeats
+  /// (seeds TrialSeed(seed, kSelectionGeneration, candidate, trial)); the highest combined
+  /// fitness wins (the earlier candidate on ties), its fitness set to that value. Else Best().
+  gp::Individual SelectBestOfRun(const gp::Evolution& evolution, std::uint64_t seed) override;
+  /// Generation key of the selection trials' seeds (no evolution reaches it).
+  static constexpr std::uint64_t kSelectionGeneration = 0xFFFFFFFFull;
   /// best_primitive.txt (the controller as a primitive file), plus the formatter's files for
   /// the best individual's trials (trajectories and a per-trial summary).
   std::vector<std::pair<std::string, std::string>> BestArtifacts(const gp::Individual& individual,

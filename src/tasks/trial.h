@@ -37,6 +37,11 @@ struct TrialSpec {
   std::vector<world::TrialStart> starts;         ///< start states (robot and ball poses)
   int repeats = 1;                               ///< runs of each start
   Combination combination = Combination::kMean;  ///< how trial fitnesses are combined
+  /// Best-of-run selection (Experiment::SelectBestOfRun): re-evaluate this many candidates (the
+  /// run's best and the fittest distinct members of the final population); 0 = off.
+  int select_candidates = 0;
+  /// Repeats of every start in that re-evaluation (combined by `combination`).
+  int select_repeats = 10;
   /// Number of trials: starts x repeats; trial index = start * repeats + repeat.
   int NumTrials() const { return static_cast<int>(starts.size()) * repeats; }
 };
