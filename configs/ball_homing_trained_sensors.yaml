@@ -15,8 +15,11 @@ fitness:
   tau_m: 0.066
 trials:
   steps: 200          # T
-  repeats: 3          # three runs of each start (noisy ball detector)
-  combination: mean   # section 8.1
+  repeats: 3          # three runs of each start (noisy ball detector; table 8.1)
+  # each start's worst repeat, averaged over the starts: the thesis combined by mean (section 8.1)
+  # and discusses the worst score for robustness (section 3.4); with mean, lucky evaluations of
+  # controllers that hit a wall in 1-2% of trials win the run (docs/experiments.md, "Reliability")
+  combination: mean_of_min
   ball_m: [0.4, 0.35] # the centre spot
   starts:
     # six starts tending to be distanced from the ball

@@ -5,6 +5,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <string_view>
 
 #include "core/error.h"
 #include "core/hash.h"
@@ -233,7 +234,20 @@ vision::Sensor LoadSensor(const std::string& name_or_path, int expected_pixels) 
 std::string DatasetHash(const std::string& dataset_dir) {
   const std::string text = ReadFile(dataset_dir + "/checksums.txt");
   Fnv1a h;
-  h.Add(text);
+  std::size_t begin = 0;
+  while (begin < text.size()) {
+    std::size_t end = text.find('\n', begin);
+    if (end == std::string::npos) end = text.size();
+    const std::string_view line(text.data() + begin, end - begin);
+    const std::size_t space = line.rfind(' ');
+    const std::string_view file = space == std::string_view::npos ? line : line.substr(space + 1);
+    // dataset.json and card.md name the program that wrote them, not the data.
+    if (file != "dataset.json" && file != "card.md") {
+      h.Add(line);
+      h.Add(std::string_view("\n"));
+    }
+    begin = end + 1;
+  }
   return fmt::format("{:016x}", h.value());
 }
 

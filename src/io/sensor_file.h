@@ -34,7 +34,9 @@ std::string ResolveSensorPath(const std::string& name_or_path);
 /// Loads a sensor by name or path (see ResolveSensorPath, ParseSensor).
 vision::Sensor LoadSensor(const std::string& name_or_path, int expected_pixels = 0);
 
-/// FNV-1a 64 (hex) of a dataset folder's checksums.txt: identifies the dataset's exact bytes.
+/// FNV-1a 64 (hex) of a dataset folder's checksums.txt without the lines of dataset.json and
+/// card.md (which name the program that wrote them): identifies the images, labels, splits and
+/// generator config, whichever build wrote them.
 std::string DatasetHash(const std::string& dataset_dir);
 
 }  // namespace evoball::io

@@ -174,3 +174,25 @@ TEST(ShippedSensors, TheTrainedSensorsHomingConfigUsesTheirTables) {
 
 }  // namespace
 }  // namespace evoball::io
+
+namespace evoball::io {
+namespace {
+
+TEST(DatasetHash, NamesTheDataNotTheProgramThatWroteIt) {
+  TestDir a, b, c;
+  const std::string data = "0123456789abcdef  images_32.u8\nfedcba9876543210  labels.csv\n";
+  WriteFileAtomic(a / "checksums.txt",
+                  data + "1111111111111111  dataset.json\n2222222222222222  card.md\n");
+  WriteFileAtomic(b / "checksums.txt",
+                  data + "3333333333333333  dataset.json\n4444444444444444  card.md\n");
+  WriteFileAtomic(c / "checksums.txt",
+                  "0123456789abcdef  images_32.u8\nfedcba9876543211  labels.csv\n"
+                  "1111111111111111  dataset.json\n2222222222222222  card.md\n");
+  EXPECT_EQ(DatasetHash(a.path()), DatasetHash(b.path()));
+  EXPECT_NE(DatasetHash(a.path()), DatasetHash(c.path()));
+  EXPECT_EQ(DatasetHash(a.path()).size(), 16u);
+  EXPECT_THROW(DatasetHash(a / "missing"), InputError);
+}
+
+}  // namespace
+}  // namespace evoball::io

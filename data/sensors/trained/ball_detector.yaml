@@ -6,16 +6,16 @@ sensor: ball_detector
 intensity_scale: 0.12156862745098039
 language: {pixels: 32, with_minmax: true, with_edge1: false, with_edge2: false, minmax_index: false, pixel_terminals: false, constant_lo: 0, constant_hi: 0}
 provenance:
-  dataset: "/tmp/vision/d1"
-  dataset_hash: "178e36f48e080949"
+  dataset: "/tmp/vision/d5"
+  dataset_hash: "34fd2c1fec6c0310"
   train_split: "train"
   validation_split: "validation"
-  seed: 5
-  generation: 26
-  generations_run: 41
-  train_fitness: 0.929
-  validation_fitness: 0.929
+  seed: 1
+  generation: 15
+  generations_run: 30
+  train_fitness: 0.933
+  validation_fitness: 0.928
   anomalous_removed: 0
   config: "configs/sensors/ball_detector.yaml"
-  generator: "evoball 0.1.0 (d915edadcf14-dirty)"
-tree: "(% (IFLTE (IFLTE (+ MAX 13.888183154331303) (IFLTE MAX (% (+ (PIXEL MAX) MIN) MIN) 21.77135628476511 (- MIN 22.453446932677068)) (- (% 30.783763336752504 MIN) (% MIN MAX)) (IFLTE MAX (* MIN 8.011651514030854) 2.533818825142437 (+ (- (PIXEL MIN) (- MIN MAX)) 27.07917303912027))) (* (- (+ MAX 13.888183154331303) (+ 30.25483767582515 MIN)) (- (+ MIN MIN) (+ 6.8648769322418115 2.4176179566900453))) (% (- (+ MAX 13.888183154331303) (+ 30.25483767582515 MIN)) MAX) (- (- (+ (- (+ MAX MAX) (- MIN MAX)) 27.07917303912027) (* MIN 8.011651514030854)) (% (PIXEL (+ MAX 30.50210156784629)) (IFLTE (+ (IFLTE MIN MAX 8.131575152130196 MAX) (IFLTE MAX MAX MAX 13.188628986504229)) MAX MAX 6.668884752297112)))) (% MAX MAX))"
+  generator: "evoball 0.1.0 (397b74541fe4-dirty)"
+tree: "(* (* MAX MIN) (+ (* (% (- MAX 20.620375119344978) MAX) (IFLTE (% 30.80049204624299 MIN) (IFLTE (% MAX MAX) (+ 1.7446653566192531 MAX) 3.5640105496541934 MIN) (IFLTE (- 7.7453359760143385 (IFLTE MAX 19.36821682973725 MAX MIN)) (IFLTE (% MAX MIN) (IFLTE MAX MIN 3.539932877319432 MIN) (IFLTE MAX MIN 3.539932877319432 MIN) (PIXEL MAX)) (+ (+ MIN MAX) (+ MIN MAX)) (IFLTE (% MIN MIN) (+ 22.882939523160758 MAX) (+ 0.5652927132727557 27.546569859819453) MAX)) (+ 11.021767962478522 MIN))) (IFLTE (- (* 20.547630628648317 MIN) (+ 22.882939523160758 MAX)) (IFLTE (% (+ (+ MAX 18.223310891779562) 14.988227096479937) MIN) (IFLTE MAX (PIXEL 14.000283466803602) (* MIN 16.165181614236463) MAX) (+ (* (* MIN 16.165181614236463) 16.233551053992606) 19.36821682973725) MIN) (+ (- MIN 6.009607610223792) (+ MIN MAX)) (IFLTE (% MIN MIN) (* 20.620375119344978 (* 17.466534523474934 26.06901064073632)) (% (- MAX 20.620375119344978) (- MIN MIN)) (% 30.80049204624299 MIN)))))"

@@ -6,8 +6,8 @@ sensor: goal_detector
 intensity_scale: 0.12156862745098039
 language: {pixels: 32, with_minmax: true, with_edge1: true, with_edge2: false, minmax_index: false, pixel_terminals: false, constant_lo: 0, constant_hi: 0}
 provenance:
-  dataset: "/tmp/vision/d1"
-  dataset_hash: "178e36f48e080949"
+  dataset: "/tmp/vision/d5"
+  dataset_hash: "34fd2c1fec6c0310"
   train_split: "goal_train"
   validation_split: "goal_validation"
   seed: 1
@@ -17,5 +17,5 @@ provenance:
   validation_fitness: 0.972
   anomalous_removed: 0
   config: "configs/sensors/goal_detector.yaml"
-  generator: "evoball 0.1.0 (d915edadcf14-dirty)"
+  generator: "evoball 0.1.0 (397b74541fe4-dirty)"
 tree: "(- 4.825767088484632 MIN)"

@@ -1,6 +1,6 @@
 # virtual-sensor table (docs/formats.md); written by evoball
 sensor: goal_detector
-provenance: "evoball sensor characterise: sensor goal_detector (data/sensors/trained/goal_detector.yaml), dataset /tmp/vision/d1 (hash 178e36f48e080949), split test, 11600 images, one-way ANOVA per factor within each class at p = 0.01"
+provenance: "evoball sensor characterise: sensor goal_detector (data/sensors/trained/goal_detector.yaml), dataset /tmp/vision/d5 (hash 34fd2c1fec6c0310), split test, 11600 images, one-way ANOVA per factor within each class at p = 0.01"
 classes:
   - class: "ball:none goal:none overlap:none"
     p_correct: [0.9945833333333334]
