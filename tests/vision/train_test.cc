@@ -5,7 +5,9 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/hash.h"
 #include "core/rng.h"
+#include "gp/sexpr.h"
 
 namespace evoball::vision {
 namespace {
@@ -161,6 +163,27 @@ TEST(TrainSensor, ReportSplitsScoreTheChosenSensorAndBaselinesOnFurtherSplits) {
   }
   c.report_splits = {"nope"};
   EXPECT_THROW(TrainSensor(c, d, nullptr), InputError);
+}
+
+TEST(TrainSensor, GoldenHashOfATrainingRun) {
+  // Pins the whole training pipeline (batching, GP, validation choice, position calibration):
+  // changes only when the GP engine, the language or the training procedure changes.
+  const Dataset d = SyntheticDataset(10);
+  Fnv1a h;
+  for (SensorKind kind : {SensorKind::kBallDetector, SensorKind::kBallPosition}) {
+    TrainConfig c = SmallConfig(kind);
+    c.gp.population = 100;
+    c.gp.generations = 4;
+    const TrainResult r = TrainSensor(c, d, nullptr);
+    h.Add(gp::ToSexpr(r.sensor.tree, *r.sensor.primitives));
+    h.Add(r.sensor.provenance.validation_fitness);
+    for (double e : r.sensor.position_edges) h.Add(e);
+    for (double v : r.sensor.position_values) h.Add(v);
+    for (const auto& g : r.history) h.Add(g.train_mean);
+  }
+  RecordProperty("train_hash", std::to_string(h.value()));
+  EXPECT_EQ(h.value(), 2718584694739865990ULL)
+      << "golden training hash; update when training changes on purpose";
 }
 
 TEST(SelectSensorData, BadSplitsAreInputErrors) {
