@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "core/hash.h"
+
 namespace evoball::io {
 namespace {
 
@@ -84,6 +86,23 @@ TEST(TransferReportTest, CsvTablesHaveOneRowPerTrialAndPerController) {
   EXPECT_EQ(std::count(controllers.begin(), controllers.end(), '\n'), 3);
   EXPECT_NE(controllers.find("from_goals_per_trial,to_goals_per_trial"), std::string::npos);
   EXPECT_NE(controllers.find("c0.sexpr,bullet-from,bullet-to,4,"), std::string::npos);
+}
+
+// Pins the whole analysis and report pipeline (behaviour, sensor agreement, Welch, the three
+// files) on a fixed input; re-pin only for an intended change of the tables.
+TEST(TransferReportTest, GoldenHash) {
+  const auto ts = TwoControllers("lut", "bullet");
+  TransferStudyInfo info;
+  info.config = "c.yaml";
+  info.task = "push_to_goal_monolithic";
+  info.command = "evoball transfer c0.sexpr c1.sexpr --config c.yaml";
+  info.seed = 7;
+  info.to_sensors = "live";
+  Fnv1a h;
+  h.Add(FormatTransferTrialsCsv(ts, tasks::Task::kPushToGoal));
+  h.Add(FormatTransferControllersCsv(ts, tasks::Task::kPushToGoal));
+  h.Add(FormatTransferSummary(ts, tasks::Task::kPushToGoal, tasks::Sim2RealCorrelation(ts), info));
+  EXPECT_EQ(h.value(), 0x7d041a6fda18f57cULL) << std::hex << h.value();
 }
 
 }  // namespace
