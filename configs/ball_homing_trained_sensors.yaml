@@ -20,6 +20,11 @@ trials:
   # and discusses the worst score for robustness (section 3.4); with mean, lucky evaluations of
   # controllers that hit a wall in 1-2% of trials win the run (docs/experiments.md, "Reliability")
   combination: mean_of_min
+  # best-of-run by re-evaluation (docs/experiments.md, "Reliability"): the run's best and the
+  # fittest distinct final members, 10 in all, each on 8 starts x 10 repeats; used by
+  # `evoball eval --select-from RUN` (Experiment::SelectBestOfRun)
+  select_candidates: 10
+  select_repeats: 10
   ball_m: [0.4, 0.35] # the centre spot
   starts:
     # six starts tending to be distanced from the ball
