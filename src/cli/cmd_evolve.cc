@@ -215,18 +215,20 @@ int RunEvolve(const EvolveOptions& o, const std::vector<std::string>& argv) {
                                                               evolution.SaveState()));
     }
     folder->WriteStats(evolution.Stats());
-    folder->Write(io::kBestFile,
-                  io::BestFileText(evolution.Best(), *experiment, evolution.generation()));
     const bool interrupted = g_interrupted != 0;
+    // a finished run delivers the experiment's selection (noisy tasks re-evaluate the final
+    // candidates); an interrupted one the best so far, like the per-generation best.sexpr.
+    const gp::Individual best =
+        interrupted ? evolution.Best() : experiment->SelectBestOfRun(evolution, run.seed);
+    folder->Write(io::kBestFile, io::BestFileText(best, *experiment, evolution.generation()));
     if (!interrupted) {
-      for (const auto& [name, content] : experiment->BestArtifacts(evolution.Best(), run.seed))
+      for (const auto& [name, content] : experiment->BestArtifacts(best, run.seed))
         folder->Write(name, content);
     }
     provenance.status = interrupted ? "interrupted" : "finished";
     provenance.end_time = io::IsoUtcNow();
     folder->Write(io::kProvenanceFile, io::ProvenanceJson(provenance));
     std::signal(SIGINT, previous_handler);
-    const gp::Individual& best = evolution.Best();
     const std::string summary = experiment->Summary(best);
     progress.Finish();
     if (interrupted) {

@@ -278,7 +278,11 @@ int RunMpiEvolve(MpiSession& session, const MpiEvolveOptions& options) {
   auto write_outputs = [&](bool final_write) {
     // every rank takes part: states and bests are gathered to rank 0, which writes them all.
     const auto states = session.Gather(evo.SaveState(), kState, timeout);
-    const auto bests = session.Gather(EncodeIndividuals({evo.Best()}, ps), kBest, timeout);
+    // the final best-of-run is each island's selection (re-evaluated candidates for noisy
+    // tasks, Experiment::SelectBestOfRun); in between, the best of any single evaluation.
+    const gp::Individual mine_best =
+        final_write ? experiment->SelectBestOfRun(evo, run.seed) : evo.Best();
+    const auto bests = session.Gather(EncodeIndividuals({mine_best}, ps), kBest, timeout);
     if (rank != 0) return;
     const int g = merged.back().generation;
     for (int r = 0; r < ranks; ++r) {

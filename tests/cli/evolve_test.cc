@@ -237,5 +237,43 @@ TEST_F(EvolveTest, ResumeRefusesAnotherConfigAndACorruptCheckpoint) {
   EXPECT_NE(not_a_run.err.find("--resume"), std::string::npos) << not_a_run.err;
 }
 
+// a robot task with trials.select_candidates delivers the re-evaluated selection as best.sexpr:
+// the same tree `eval --select-from` picks from the finished run.
+TEST(EvolveSelectionTest, FinishedRunDeliversTheReevaluatedSelection) {
+  TempDir dir;
+  TempDir captures;
+  const std::string config = std::string(EVOBALL_SOURCE_DIR) + "/configs/ball_homing.yaml";
+  const std::string out = dir / "run";
+  const std::vector<std::string> small = {"--set",  "gp.population=8",
+                                          "--set",  "gp.generations=2",
+                                          "--set",  "trials.select_candidates=4",
+                                          "--set",  "trials.select_repeats=2",
+                                          "--set",  "stop_at_max_fitness=false",
+                                          "--quiet"};
+  const RunResult run =
+      RunEvoball(Args({"evolve", config, "--seed", "5", "--threads", "1", "--out", out}, small),
+                 captures.path());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const RunResult select = RunEvoball(
+      {"eval", "--select-from", out, "--config", out + "/config.yaml", "--out", dir / "selected"},
+      captures.path());
+  ASSERT_EQ(select.exit_code, 0) << select.err;
+  const std::string best = Slurp(out + "/best.sexpr");
+  const std::string tree = best.substr(best.find('\n') + 1);
+  const std::string selected = Slurp(std::string(dir / "selected") + "/selected_primitive.txt");
+  // the re-evaluated fitness (8 starts x 2 repeats), not the one noisy evaluation of stats.csv
+  const std::size_t at = selected.find("\nfitness ");
+  ASSERT_NE(at, std::string::npos) << selected;
+  const std::string fitness = selected.substr(at + 9, selected.find('\n', at + 1) - at - 9);
+  EXPECT_NE(best.find("fitness " + fitness + ";"), std::string::npos) << best << "\n" << fitness;
+  const std::string stats = Slurp(out + "/stats.csv");
+  const std::string last = stats.substr(stats.rfind('\n', stats.size() - 2) + 1);
+  EXPECT_EQ(last.find("," + fitness + ","), std::string::npos) << last;
+  EXPECT_NE(selected.find(tree.substr(0, tree.size() - 1)), std::string::npos)
+      << "best.sexpr:\n"
+      << best << "\nselected:\n"
+      << selected;
+}
+
 }  // namespace
 }  // namespace evoball::cli
