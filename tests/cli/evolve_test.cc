@@ -275,5 +275,29 @@ TEST(EvolveSelectionTest, FinishedRunDeliversTheReevaluatedSelection) {
       << selected;
 }
 
+// issue 4: every shipped experiment config evaluates controllers in the bullet backend (one
+// small generation, one repeat per start, no re-selection: seconds each).
+TEST(EvolveBulletTest, EveryShippedExperimentConfigEvaluatesInBullet) {
+  TempDir dir;
+  TempDir captures;
+  int configs = 0;
+  for (const auto& entry : fs::directory_iterator(std::string(EVOBALL_SOURCE_DIR) + "/configs")) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++configs;
+    const std::string out = dir / entry.path().stem();
+    const RunResult r =
+        RunEvoball({"evolve", entry.path().string(), "--set", "backend=bullet", "--set",
+                    "gp.population=8", "--set", "gp.generations=1", "--set", "trials.repeats=1",
+                    "--set", "trials.select_candidates=0", "--set", "gp.cellular.enabled=false",
+                    "--threads", "2", "--quiet", "--out", out},
+                   captures.path());
+    EXPECT_EQ(r.exit_code, 0) << entry.path() << ": " << r.err;
+    EXPECT_NE(Slurp(out + "/config.yaml").find("backend: bullet"), std::string::npos)
+        << entry.path();
+    EXPECT_NE(Slurp(out + "/best.sexpr").find("(ROOT"), std::string::npos) << entry.path();
+  }
+  EXPECT_GE(configs, 6);
+}
+
 }  // namespace
 }  // namespace evoball::cli
