@@ -20,6 +20,7 @@
 #include "io/task_config.h"
 #include "sim/lut/factory.h"
 #include "tasks/controller.h"
+#include "tasks/reactive_controller.h"
 #include "tasks/robot_experiment.h"
 
 namespace evoball {
@@ -34,17 +35,6 @@ std::unique_ptr<tasks::RobotExperiment> LoadHoming() {
   root.Finish();
   return exp;
 }
-
-/// The trivial reactive controller of `evoball bench tasks`: forward, turning away from the
-/// side whose IRs read more.
-class Reactive final : public tasks::Controller {
- public:
-  world::MotorCommand Act(const world::Observation& o) noexcept override {
-    const double l = o.ir[0] + o.ir[1] + o.ir[2], r = o.ir[3] + o.ir[4] + o.ir[5];
-    if (l + r < 0.2) return {7, 7};
-    return l > r ? world::MotorCommand{7, 2} : world::MotorCommand{2, 7};
-  }
-};
 
 /// Runs steps control steps, restarting a trial after 200 steps or on termination.
 void Run(world::Backend& backend, tasks::Controller& controller, const world::TrialStart& start,
@@ -83,7 +73,7 @@ BENCHMARK(BM_GpControllerAllSensors)->Arg(8)->Arg(5)->Unit(benchmark::kMilliseco
 void BM_PlainSceneReactive(benchmark::State& state) {
   auto model = io::MakeRobotModel(world::WorldParams{}, io::TablePaths{}, {});
   auto backend = sim::MakeLutBackend(sim::LutParams{}, model);
-  Reactive controller;
+  tasks::ReactiveController controller;
   world::TrialStart start;
   start.robot = {0.2, 0.2, 0.3};
   start.ball = {0.4, 0.35};

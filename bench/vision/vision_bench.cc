@@ -21,6 +21,7 @@
 #include "render/factory.h"
 #include "vision/camera_renderer.h"
 #include "vision/dataset.h"
+#include "vision/image_batch.h"
 #include "vision/train.h"
 
 namespace evoball::vision {
@@ -139,15 +140,7 @@ void BM_SensorBatch(benchmark::State& state) {
   const int r = dataset.ResolutionIndex(sensor.pixels());
   const Split* test = dataset.FindSplit("test");
   const int n = static_cast<int>(test->indices.size());
-  gp::ImageBatch batch;
-  batch.Resize(sensor.pixels(), n);
-  std::vector<float> values(static_cast<std::size_t>(sensor.pixels()));
-  for (int k = 0; k < n; ++k) {
-    const auto img = dataset.Image(r, test->indices[static_cast<std::size_t>(k)]);
-    for (std::size_t p = 0; p < values.size(); ++p)
-      values[p] = static_cast<float>(img[p] * sensor.intensity_scale);
-    batch.Set(k, values.data());
-  }
+  const gp::ImageBatch batch = PackImages(dataset, r, test->indices, sensor.intensity_scale);
   std::vector<float> out(static_cast<std::size_t>(batch.stride));
   gp::ClassifierWorkspace workspace;
   for (auto _ : state) {

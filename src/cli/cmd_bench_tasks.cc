@@ -22,6 +22,7 @@
 #include "io/task_config.h"
 #include "sim/lut/factory.h"
 #include "tasks/controller.h"
+#include "tasks/reactive_controller.h"
 #include "tasks/robot_experiment.h"
 
 namespace evoball::cli {
@@ -32,16 +33,6 @@ struct BenchTasksOptions {
   double steps = 2e6;
   int runs = 3;
   int repetitions = 5;
-};
-
-/// Braitenberg-like avoidance from the front IRs: the trivial reactive controller.
-class Reactive final : public tasks::Controller {
- public:
-  world::MotorCommand Act(const world::Observation& o) noexcept override {
-    const double l = o.ir[0] + o.ir[1] + o.ir[2], r = o.ir[3] + o.ir[4] + o.ir[5];
-    if (l + r < 0.2) return {7, 7};
-    return l > r ? world::MotorCommand{7, 2} : world::MotorCommand{2, 7};
-  }
 };
 
 /// CPU time of the calling thread, s: the figures are per core even on a loaded machine.
@@ -109,7 +100,7 @@ int RunBenchTasks(const BenchTasksOptions& o) {
   // the plain scene: IR only, no virtual sensors, a reactive controller.
   auto plain_model = io::MakeRobotModel(setup.world, io::TablePaths{}, {});
   auto plain = sim::MakeLutBackend(sim::LutParams{}, plain_model);
-  Reactive reactive;
+  tasks::ReactiveController reactive;
   world::TrialStart open = start;
   open.robot = {0.2, 0.2, 0.3};
   std::vector<double> plain_rates;

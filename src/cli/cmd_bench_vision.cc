@@ -23,6 +23,7 @@
 #include "render/factory.h"
 #include "vision/camera_renderer.h"
 #include "vision/dataset.h"
+#include "vision/image_batch.h"
 #include "vision/train.h"
 
 namespace evoball::cli {
@@ -133,15 +134,8 @@ int Run(const BenchVisionOptions& o) {
   });
   Row(fmt::format("sensor {} one by one ({} nodes)", sensor.name, sensor.tree.Size()), raw_t,
       static_cast<double>(n) * kPasses, "images");
-  gp::ImageBatch batch;
-  batch.Resize(sensor.pixels(), n);
-  std::vector<float> values(static_cast<std::size_t>(sensor.pixels()));
-  for (int k = 0; k < n; ++k) {
-    const auto img = dataset.Image(r, test->indices[static_cast<std::size_t>(k)]);
-    for (std::size_t p = 0; p < values.size(); ++p)
-      values[p] = static_cast<float>(img[p] * sensor.intensity_scale);
-    batch.Set(k, values.data());
-  }
+  const gp::ImageBatch batch =
+      vision::PackImages(dataset, r, test->indices, sensor.intensity_scale);
   std::vector<float> out(static_cast<std::size_t>(batch.stride));
   gp::ClassifierWorkspace workspace;
   const Timing batch_t = Measure(o.repetitions, [&] {

@@ -136,9 +136,9 @@ tasks::TrialSpec ReadTrialSpec(ConfigReader& section, const world::WorldParams& 
   std::string combination = std::string(tasks::CombinationName(spec.combination));
   section.Read("combination", &combination);
   const auto c = tasks::ParseCombination(combination);
-  section.Require(c.has_value(), "combination",
-                  fmt::format("unknown combination '{}' (known: mean, min, median, mean_of_min)",
-                              combination));
+  section.Require(
+      c.has_value(), "combination",
+      fmt::format("unknown combination '{}' (known: mean, min, median, mean_of_min)", combination));
   spec.combination = *c;
   section.Read("select_candidates", &spec.select_candidates);
   section.Require(spec.select_candidates >= 0 && spec.select_candidates <= 100000,

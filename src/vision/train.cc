@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "gp/evolution.h"
+#include "vision/image_batch.h"
 #include "vision/stats.h"
 
 namespace evoball::vision {
@@ -31,20 +32,10 @@ int Resolution(const Dataset& dataset, const TrainConfig& config) {
 }
 
 Batch MakeBatch(const Dataset& dataset, const TrainConfig& config, const SensorData& data) {
-  const int r = Resolution(dataset, config);
-  const int pixels = config.language.pixels;
   Batch b;
   b.indices = data.indices;
   b.targets = data.targets;
-  b.images.Resize(pixels, static_cast<int>(data.indices.size()));
-  std::vector<float> values(static_cast<std::size_t>(pixels));
-  for (std::size_t i = 0; i < data.indices.size(); ++i) {
-    const auto img = dataset.Image(r, data.indices[i]);
-    for (int p = 0; p < pixels; ++p)
-      values[static_cast<std::size_t>(p)] =
-          static_cast<float>(img[static_cast<std::size_t>(p)] * config.intensity_scale);
-    b.images.Set(static_cast<int>(i), values.data());
-  }
+  b.images = PackImages(dataset, Resolution(dataset, config), data.indices, config.intensity_scale);
   return b;
 }
 
