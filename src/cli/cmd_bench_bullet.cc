@@ -15,6 +15,7 @@
 #include "core/error.h"
 #include "io/bullet_config.h"
 #include "io/config_reader.h"
+#include "io/files.h"
 #include "io/lut_config.h"
 #include "sim/bullet/factory.h"
 #include "sim/bullet/robustness.h"
@@ -59,7 +60,9 @@ sim::BulletParams LoadParams(const BenchBulletOptions& o) {
 
 std::shared_ptr<const world::RobotModel> LoadModel(const BenchBulletOptions& o,
                                                    std::string* which) {
-  const io::TablePaths paths;
+  io::TablePaths paths;
+  for (std::string* p : {&paths.ir_wall, &paths.ir_ball, &paths.ir_noise, &paths.odometry})
+    *p = io::ResolveProjectPath(*p);
   const bool measured_present =
       std::filesystem::exists(paths.ir_wall) && std::filesystem::exists(paths.ir_ball) &&
       std::filesystem::exists(paths.ir_noise) && std::filesystem::exists(paths.odometry);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "io/files.h"
 
 namespace evoball::io {
 namespace {
@@ -94,7 +95,8 @@ std::shared_ptr<const world::RobotModel> MakeRobotModel(const world::WorldParams
   auto model = std::make_shared<world::RobotModel>();
   model->params = world;
   model->ir = std::make_shared<const world::IrTables>(ReadIrTables(paths));
-  model->odometry = std::make_shared<const world::OdometryTable>(ReadOdometryTable(paths.odometry));
+  model->odometry = std::make_shared<const world::OdometryTable>(
+      ReadOdometryTable(ResolveProjectPath(paths.odometry)));
   model->sensors = std::move(sensors);
   return model;
 }

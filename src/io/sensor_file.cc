@@ -3,7 +3,6 @@
 #include <fmt/core.h>
 #include <fmt/format.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <string_view>
 
@@ -216,12 +215,8 @@ void WriteSensor(const std::string& path, const vision::Sensor& sensor) {
 
 std::string ResolveSensorPath(const std::string& name_or_path) {
   if (FileExists(name_or_path)) return name_or_path;
-  const std::string rel = "data/sensors/trained/" + name_or_path + ".yaml";
+  const std::string rel = ResolveProjectPath("data/sensors/trained/" + name_or_path + ".yaml");
   if (FileExists(rel)) return rel;
-  if (const char* src = std::getenv("EVOBALL_SOURCE_DIR")) {
-    const std::string abs = std::string(src) + "/" + rel;
-    if (FileExists(abs)) return abs;
-  }
   throw InputError(name_or_path, 0, "",
                    "no such sensor file, and no trained sensor of that name in " + rel);
 }

@@ -29,7 +29,7 @@ vision::Sensor ParseSensor(const std::string& text, const std::string& name,
 /// Writes a sensor file atomically.
 void WriteSensor(const std::string& path, const vision::Sensor& sensor);
 /// Where a sensor name or path resolves: an existing file as given, else
-/// data/sensors/trained/<name>.yaml under the working directory or $EVOBALL_SOURCE_DIR.
+/// data/sensors/trained/<name>.yaml found by ResolveProjectPath (io/files.h).
 std::string ResolveSensorPath(const std::string& name_or_path);
 /// Loads a sensor by name or path (see ResolveSensorPath, ParseSensor).
 vision::Sensor LoadSensor(const std::string& name_or_path, int expected_pixels = 0);

@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <cstdlib>
 #include <memory>
 
 #include "core/error.h"
@@ -27,11 +26,8 @@ std::shared_ptr<const vision::Sensor> LoadNamedSensor(const ConfigReader& sectio
 }
 
 std::string ResolveAppearance(const ConfigReader& section, const std::string& path) {
-  if (FileExists(path)) return path;
-  if (const char* src = std::getenv("EVOBALL_SOURCE_DIR")) {
-    const std::string abs = std::string(src) + "/" + path;
-    if (FileExists(abs)) return abs;
-  }
+  const std::string resolved = ResolveProjectPath(path);
+  if (FileExists(resolved)) return resolved;
   section.Fail("appearance", fmt::format("no appearance file '{}'", path));
 }
 

@@ -23,8 +23,8 @@ struct SensorSourceConfig {
   std::string ball_detector = "ball_detector";
   std::string goal_detector = "goal_detector";  ///< as ball_detector
   std::string ball_position = "ball_position";  ///< as ball_detector
-  /// The scene's reflectances (assets/appearance.yaml format); relative paths are tried under
-  /// the working directory, then $EVOBALL_SOURCE_DIR.
+  /// The scene's reflectances (assets/appearance.yaml format); a relative path is found by
+  /// io::ResolveProjectPath.
   std::string appearance = kDefaultAppearancePath;
   double light_level = 1.0;  ///< global light of the room, 1 = the normal lighting, (0, 10]
   /// True for `source: live`.

@@ -269,9 +269,9 @@ SensorTablePaths ReadSensorTablePaths(ConfigReader& section) {
 std::shared_ptr<const world::SensorCharacterisation> LoadSensorCharacterisation(
     const SensorTablePaths& paths) {
   auto s = std::make_shared<world::SensorCharacterisation>();
-  s->ball_detector = ReadDetectorTable(paths.ball_detector, "ball_detector");
-  s->goal_detector = ReadDetectorTable(paths.goal_detector, "goal_detector");
-  s->ball_position = ReadPositionTable(paths.ball_position);
+  s->ball_detector = ReadDetectorTable(ResolveProjectPath(paths.ball_detector), "ball_detector");
+  s->goal_detector = ReadDetectorTable(ResolveProjectPath(paths.goal_detector), "goal_detector");
+  s->ball_position = ReadPositionTable(ResolveProjectPath(paths.ball_position));
   return s;
 }
 

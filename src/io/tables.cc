@@ -359,9 +359,9 @@ world::OdometryTable ReadOdometryTable(const std::string& path) {
 
 world::IrTables ReadIrTables(const TablePaths& paths) {
   world::IrTables t;
-  t.wall = ReadIrObjectTable(paths.ir_wall);
-  t.ball = ReadIrObjectTable(paths.ir_ball);
-  t.noise = ReadIrNoiseTable(paths.ir_noise);
+  t.wall = ReadIrObjectTable(ResolveProjectPath(paths.ir_wall));
+  t.ball = ReadIrObjectTable(ResolveProjectPath(paths.ir_ball));
+  t.noise = ReadIrNoiseTable(ResolveProjectPath(paths.ir_noise));
   return t;
 }
 
