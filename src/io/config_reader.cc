@@ -256,4 +256,17 @@ std::string ConfigReader::Dump() const {
   return std::string(out.c_str()) + "\n";
 }
 
+std::string YamlQuoted(std::string_view s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (c == '\n') {
+      out += "\\n";
+      continue;
+    }
+    out += c;
+  }
+  return out + "\"";
+}
+
 }  // namespace evoball::io

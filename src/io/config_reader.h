@@ -78,4 +78,7 @@ class ConfigReader {
   std::shared_ptr<std::vector<std::string>> used_;
 };
 
+/// s as a YAML double-quoted scalar (quotes and backslashes escaped, newlines as \n).
+std::string YamlQuoted(std::string_view s);
+
 }  // namespace evoball::io

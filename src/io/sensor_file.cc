@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/hash.h"
 #include "gp/sexpr.h"
+#include "io/config_reader.h"
 #include "io/files.h"
 #include "io/gp_config.h"
 
@@ -16,20 +17,6 @@ namespace evoball::io {
 namespace {
 
 constexpr int kSensorFormatVersion = 1;
-
-// YAML double-quoted scalar.
-std::string Quote(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (c == '\n') {
-      out += "\\n";
-      continue;
-    }
-    out += c;
-  }
-  return out + "\"";
-}
 
 void ReadLanguage(ConfigReader& l, gp::ClassifierOptions* o) {
   l.Read("pixels", &o->pixels);
@@ -137,11 +124,11 @@ std::string FormatSensor(const vision::Sensor& s) {
                  "  validation_split: {}\n  seed: {}\n  generation: {}\n  generations_run: {}\n"
                  "  train_fitness: {}\n  validation_fitness: {}\n  anomalous_removed: {}\n"
                  "  config: {}\n  generator: {}\n",
-                 Quote(p.dataset), Quote(p.dataset_hash), Quote(p.train_split),
-                 Quote(p.validation_split), p.seed, p.generation, p.generations_run,
-                 p.train_fitness, p.validation_fitness, p.anomalous_removed, Quote(p.config),
-                 Quote(p.generator));
-  fmt::format_to(out, "tree: {}\n", Quote(gp::ToSexpr(s.tree, *s.primitives)));
+                 YamlQuoted(p.dataset), YamlQuoted(p.dataset_hash), YamlQuoted(p.train_split),
+                 YamlQuoted(p.validation_split), p.seed, p.generation, p.generations_run,
+                 p.train_fitness, p.validation_fitness, p.anomalous_removed, YamlQuoted(p.config),
+                 YamlQuoted(p.generator));
+  fmt::format_to(out, "tree: {}\n", YamlQuoted(gp::ToSexpr(s.tree, *s.primitives)));
   return t;
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "io/config_reader.h"
 #include "io/files.h"
 #include "world/visibility.h"
 
@@ -147,19 +148,6 @@ std::vector<world::SensorTable> ReadClassEntries(ConfigReader& root, const char*
   return tables;
 }
 
-std::string Quoted(std::string_view s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (c == '\n') {
-      out += "\\n";
-      continue;
-    }
-    out += c;
-  }
-  return out + "\"";
-}
-
 std::string NumberList(const double* v, std::size_t n) {
   std::string out = "[";
   for (std::size_t i = 0; i < n; ++i) out += (i ? ", " : "") + fmt::format("{}", v[i]);
@@ -171,7 +159,7 @@ void FormatEntries(std::string& out, const std::vector<world::SensorTable>& tabl
   out += "classes:\n";
   for (int k = 0; k < static_cast<int>(tables.size()); ++k) {
     const world::SensorTable& t = tables[k];
-    out += "  - class: " + Quoted(world::ImageClassName(k)) + "\n";
+    out += "  - class: " + YamlQuoted(world::ImageClassName(k)) + "\n";
     if (!t.axes.empty()) {
       out += "    axes:\n";
       for (const auto& a : t.axes)
@@ -230,7 +218,7 @@ std::string FormatDetectorTable(const world::DetectorCharacterisation& table,
                                 std::string_view sensor) {
   std::string out = "# virtual-sensor table (docs/formats.md); written by evoball\n";
   out += "sensor: " + std::string(sensor) + "\n";
-  out += "provenance: " + Quoted(table.provenance) + "\n";
+  out += "provenance: " + YamlQuoted(table.provenance) + "\n";
   FormatEntries(out, table.classes, "p_correct");
   return out;
 }
@@ -238,7 +226,7 @@ std::string FormatDetectorTable(const world::DetectorCharacterisation& table,
 std::string FormatPositionTable(const world::PositionCharacterisation& table) {
   std::string out = "# virtual-sensor table (docs/formats.md); written by evoball\n";
   out += "sensor: ball_position\n";
-  out += "provenance: " + Quoted(table.provenance) + "\n";
+  out += "provenance: " + YamlQuoted(table.provenance) + "\n";
   out += "outputs: " + NumberList(table.outputs.data(), table.outputs.size()) + "\n";
   FormatEntries(out, table.classes, "probabilities");
   return out;
