@@ -14,6 +14,8 @@ trials:
   steps: 200
   repeats: 1
   combination: mean
+  select_candidates: 20       # best-of-run re-selected from the 20 fittest on 6 starts x 5 repeats
+  select_repeats: 5
   ball_m: [0.4, 0.35]
   starts:                     # as ball pushing
     - {x_m: 0.3370, y_m: 0.3500, heading_deg: 0}
@@ -22,19 +24,28 @@ trials:
     - {x_m: 0.4630, y_m: 0.3500, heading_deg: 180}
     - {x_m: 0.3555, y_m: 0.3945, heading_deg: -105}
     - {x_m: 0.4445, y_m: 0.3055, heading_deg: -165}
-gp:                           # "the power of the GP turned up": 40 on a 4x1 cellular grid, 50 gens
-  population: 40
-  generations: 50
+gp:
+  # The thesis ran population 40 on a 4x1 cellular grid for 50 generations ("the power of the GP
+  # had to be turned up"). In this simulator that evolves no spiraller (0 of seeds 1-8, also at
+  # population 160, 400 or 1,000 on one island). Four islands of 400 on 20x20 cellular grids,
+  # tournament 4 (the thesis's push-to-goal pressure) and 100 generations do: all of seeds 1-16
+  # visit all sectors in most fresh trials. Measurements: docs/experiments.md.
+  population: 400             # per island
+  generations: 100
   loop: steady_state
   max_depth_new: 5
   max_depth_crossover: 8
   max_mutation_depth: 3
-  tournament: 2
+  tournament: 4
   crossover_any: 0.2
   crossover_function: 0.2
   copy: 0.15
   mutation: 0.45
   cellular:
     enabled: true
-    width: 4
-    height: 1
+    width: 20
+    height: 20
+  islands:
+    count: 4
+    migration_interval: 10
+    migrants: 2

@@ -2,8 +2,9 @@
 # and the IRs selects, every step, the evolved pushing primitive (tree false) or the evolved
 # spiralling primitive (tree true), both loaded from configs/primitives/ (made by
 #   evoball evolve configs/ball_pushing.yaml --seed 4 --threads 1
-#   evoball evolve configs/ball_spiralling.yaml --seed 3 --threads 1
-# and copied from the run folders' best_primitive.txt); fitness = 0.5 (T - t_termination)
+#   evoball evolve configs/ball_spiralling.yaml --seed 6 --threads 2
+# and copied from the run folders' best_primitive.txt; spiralling_s3.txt, a weaker primitive
+# from the earlier spiralling config, is kept for the studies of docs/results); fitness = 0.5 (T - t_termination)
 # + 0.5 T (1 - D) (equation 8.4), D the goal-robot
 # centre separation / 0.5 m (clamped to 1) when the trial ends. Docs: docs/experiments.md.
 task: push_to_goal_hierarchical
@@ -14,7 +15,7 @@ lut:
   end_on_ball_in_goal: true
 fitness:
   goal_scale_m: 0.5
-children: [primitives/pushing_s4.txt, primitives/spiralling_s3.txt]
+children: [primitives/pushing_s4.txt, primitives/spiralling_s6.txt]
 trials:
   steps: 500
   repeats: 1

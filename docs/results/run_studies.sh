@@ -15,6 +15,8 @@ TO_LIVE=(--set-to sensors.source=live --set-to "${PIN[0]}" --set-to "${PIN[1]}"
          --set-to "${PIN[2]}")
 BOTH_LIVE=(--set sensors.source=live --set "${PIN[0]}" --set "${PIN[1]}" --set "${PIN[2]}")
 HC=configs/push_to_goal_hierarchical.yaml
+# the hierarchical controllers here were evolved over the earlier spiralling primitive
+HC_CHILDREN=(--set "children=[primitives/pushing_s4.txt, primitives/spiralling_s3.txt]")
 MC=configs/push_to_goal_monolithic.yaml
 WANT=("$@")
 
@@ -23,6 +25,7 @@ wanted() { [ ${#WANT[@]} -eq 0 ] || [[ " ${WANT[*]} " == *" $1 "* ]]; }
 # study part controllers-glob -- transfer arguments
 run() {
   local study=$1 part=$2 glob=$3; shift 3
+  if [[ " $* " == *" --config $HC "* ]]; then set -- "$@" "${HC_CHILDREN[@]}"; fi
   wanted "$study" || return 0
   local dest=$R/$study${part:+/$part} out=runs/results/$study${part:+-$part}
   mkdir -p "$dest"
