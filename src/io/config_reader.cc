@@ -1,5 +1,6 @@
 #include "io/config_reader.h"
 
+#include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -126,6 +127,22 @@ std::vector<std::string> ConfigReader::Keys() const {
   const YAML::Node& n = NodeOf(node_);
   for (auto it = n.begin(); it != n.end(); ++it) keys.push_back(it->first.as<std::string>());
   return keys;
+}
+
+void ConfigReader::ReadPositive(std::string_view key, double* value) {
+  Read(key, value);
+  Require(*value > 0.0, key, fmt::format("must be > 0, got {}", *value));
+}
+
+void ConfigReader::ReadNonNegative(std::string_view key, double* value) {
+  Read(key, value);
+  Require(*value >= 0.0, key, fmt::format("must be >= 0, got {}", *value));
+}
+
+void ConfigReader::ReadInRange(std::string_view key, double* value, double lo, double hi) {
+  Read(key, value);
+  Require(*value >= lo && *value <= hi, key,
+          fmt::format("must be in [{}, {}], got {}", lo, hi, *value));
 }
 
 void ConfigReader::Require(bool ok, std::string_view key, const std::string& message) const {

@@ -40,6 +40,13 @@ class ConfigReader {
   void Read(std::string_view key, std::vector<int>* value);          ///< as above
   void Read(std::string_view key, std::vector<std::string>* value);  ///< as above
 
+  /// Read, then InputError "must be > 0, got X" unless the value is positive.
+  void ReadPositive(std::string_view key, double* value);
+  /// Read, then InputError "must be >= 0, got X" unless the value is non-negative.
+  void ReadNonNegative(std::string_view key, double* value);
+  /// Read, then InputError "must be in [lo, hi], got X" unless lo <= value <= hi.
+  void ReadInRange(std::string_view key, double* value, double lo, double hi);
+
   /// Like Read but the key must be present.
   template <class T>
   void ReadRequired(std::string_view key, T* value) {

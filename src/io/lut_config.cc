@@ -12,16 +12,6 @@
 namespace evoball::io {
 namespace {
 
-void ReadNonNegative(ConfigReader& r, const char* key, double* v) {
-  r.Read(key, v);
-  r.Require(*v >= 0.0, key, "must be >= 0");
-}
-
-void ReadPositive(ConfigReader& r, const char* key, double* v) {
-  r.Read(key, v);
-  r.Require(*v > 0.0, key, "must be > 0");
-}
-
 void ReadEight(ConfigReader& r, const char* key, std::array<double, world::kNumIr>* out) {
   if (!r.Has(key)) return;
   std::vector<double> v;
@@ -56,23 +46,23 @@ sim::LutParams ReadLutParams(ConfigReader& section) {
                   fmt::format("must be in 2..{}", sim::kMaxLutSubsteps));
   {
     ConfigReader b = section.Child("ball");
-    ReadNonNegative(b, "deceleration_mps2", &p.ball.deceleration_mps2);
-    ReadNonNegative(b, "deceleration_sd_mps2", &p.ball.deceleration_sd_mps2);
-    ReadNonNegative(b, "heading_noise_deg", &p.ball.heading_noise_deg);
-    ReadNonNegative(b, "push_direction_noise_deg", &p.ball.push_direction_noise_deg);
-    ReadNonNegative(b, "separation_sd_m", &p.ball.separation_sd_m);
+    b.ReadNonNegative("deceleration_mps2", &p.ball.deceleration_mps2);
+    b.ReadNonNegative("deceleration_sd_mps2", &p.ball.deceleration_sd_mps2);
+    b.ReadNonNegative("heading_noise_deg", &p.ball.heading_noise_deg);
+    b.ReadNonNegative("push_direction_noise_deg", &p.ball.push_direction_noise_deg);
+    b.ReadNonNegative("separation_sd_m", &p.ball.separation_sd_m);
     b.Finish();
   }
   {
     ConfigReader b = section.Child("impossiball");
-    ReadNonNegative(b, "push_spread_deg", &p.impossiball.push_spread_deg);
+    b.ReadNonNegative("push_spread_deg", &p.impossiball.push_spread_deg);
     b.Require(p.impossiball.push_spread_deg <= 180.0, "push_spread_deg", "must be <= 180");
-    ReadNonNegative(b, "speed_factor_min", &p.impossiball.speed_factor_min);
-    ReadNonNegative(b, "speed_factor_max", &p.impossiball.speed_factor_max);
+    b.ReadNonNegative("speed_factor_min", &p.impossiball.speed_factor_min);
+    b.ReadNonNegative("speed_factor_max", &p.impossiball.speed_factor_max);
     b.Require(p.impossiball.speed_factor_max >= p.impossiball.speed_factor_min, "speed_factor_max",
               "must be >= speed_factor_min");
-    ReadNonNegative(b, "heading_noise_deg", &p.impossiball.heading_noise_deg);
-    ReadNonNegative(b, "deceleration_mps2", &p.impossiball.deceleration_mps2);
+    b.ReadNonNegative("heading_noise_deg", &p.impossiball.heading_noise_deg);
+    b.ReadNonNegative("deceleration_mps2", &p.impossiball.deceleration_mps2);
     b.Finish();
   }
   section.Finish();
@@ -109,26 +99,26 @@ sim::ReferenceModel ReadReferenceModel(ConfigReader& root) {
     ReadEight(r, "gain", &p.gain);
     for (double g : p.gain) r.Require(g > 0.0, "gain", "values must be > 0");
     ReadEight(r, "direction_deg", &p.direction_deg);
-    ReadPositive(r, "wall_decay_m", &p.wall_decay_m);
-    ReadPositive(r, "wall_shape", &p.wall_shape);
-    ReadPositive(r, "wall_lobe_deg", &p.wall_lobe_deg);
-    ReadPositive(r, "ball_gain", &p.ball_gain);
-    ReadPositive(r, "ball_decay_m", &p.ball_decay_m);
-    ReadPositive(r, "ball_shape", &p.ball_shape);
-    ReadPositive(r, "ball_lobe_deg", &p.ball_lobe_deg);
-    ReadNonNegative(r, "noise_floor", &p.noise_floor);
-    ReadNonNegative(r, "noise_peak", &p.noise_peak);
-    ReadNonNegative(r, "quantum", &p.quantum);
+    r.ReadPositive("wall_decay_m", &p.wall_decay_m);
+    r.ReadPositive("wall_shape", &p.wall_shape);
+    r.ReadPositive("wall_lobe_deg", &p.wall_lobe_deg);
+    r.ReadPositive("ball_gain", &p.ball_gain);
+    r.ReadPositive("ball_decay_m", &p.ball_decay_m);
+    r.ReadPositive("ball_shape", &p.ball_shape);
+    r.ReadPositive("ball_lobe_deg", &p.ball_lobe_deg);
+    r.ReadNonNegative("noise_floor", &p.noise_floor);
+    r.ReadNonNegative("noise_peak", &p.noise_peak);
+    r.ReadNonNegative("quantum", &p.quantum);
     r.Finish();
   }
   {
     ConfigReader r = root.Child("wheels");
     sim::WheelReferenceParams& w = m.wheels;
-    ReadPositive(r, "left_gain", &w.left_gain);
-    ReadPositive(r, "right_gain", &w.right_gain);
-    ReadNonNegative(r, "sd_floor_m", &w.sd_floor_m);
-    ReadNonNegative(r, "sd_relative", &w.sd_relative);
-    ReadNonNegative(r, "odometry_unit_m", &w.odometry_unit_m);
+    r.ReadPositive("left_gain", &w.left_gain);
+    r.ReadPositive("right_gain", &w.right_gain);
+    r.ReadNonNegative("sd_floor_m", &w.sd_floor_m);
+    r.ReadNonNegative("sd_relative", &w.sd_relative);
+    r.ReadNonNegative("odometry_unit_m", &w.odometry_unit_m);
     r.Finish();
   }
   return m;

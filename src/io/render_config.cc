@@ -91,9 +91,7 @@ render::SceneAppearance ReadAppearance(ConfigReader& r) {
   ReadRgb(r, "ball", &a.ball);
   ReadRgb(r, "background", &a.background);
   r.Read("goal_starts_black", &a.goal_starts_black);
-  r.Read("downward_light", &a.downward_light);
-  r.Require(a.downward_light >= 0.0 && a.downward_light <= 1.0, "downward_light",
-            "must be in [0, 1]");
+  r.ReadInRange("downward_light", &a.downward_light, 0.0, 1.0);
   r.Finish();
   return a;
 }

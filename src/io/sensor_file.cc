@@ -69,8 +69,7 @@ vision::TrainConfig ReadTrainConfig(ConfigReader& root) {
   root.Read("position_bins", &c.position_bins);
   root.Require(c.position_bins >= 2 && c.position_bins <= 64, "position_bins",
                "must be in [2, 64]");
-  root.Read("intensity_scale", &c.intensity_scale);
-  root.Require(c.intensity_scale > 0.0, "intensity_scale", "must be positive");
+  root.ReadPositive("intensity_scale", &c.intensity_scale);
   {
     ConfigReader l = root.Child("language");
     ReadLanguage(l, &c.language);
@@ -145,8 +144,7 @@ vision::Sensor ParseSensor(const std::string& text, const std::string& name, int
   vision::Sensor s;
   root.ReadRequired("name", &s.name);
   s.kind = ReadKind(root, "sensor");
-  root.Read("intensity_scale", &s.intensity_scale);
-  root.Require(s.intensity_scale > 0.0, "intensity_scale", "must be positive");
+  root.ReadPositive("intensity_scale", &s.intensity_scale);
   {
     ConfigReader l = root.Child("language", true);
     ReadLanguage(l, &s.language);

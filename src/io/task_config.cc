@@ -163,8 +163,7 @@ tasks::TrialSpec ReadTrialSpec(ConfigReader& section, const world::WorldParams& 
 
 tasks::FitnessParams ReadFitnessParams(ConfigReader& s, const tasks::FitnessParams& defaults) {
   tasks::FitnessParams p = defaults;
-  s.Read("tau_m", &p.tau_m);
-  s.Require(p.tau_m > 0.0, "tau_m", "must be > 0");
+  s.ReadPositive("tau_m", &p.tau_m);
   s.Read("alpha", &p.alpha);
   s.Read("beta", &p.beta);
   s.Read("gamma", &p.gamma);
@@ -175,8 +174,7 @@ tasks::FitnessParams ReadFitnessParams(ConfigReader& s, const tasks::FitnessPara
   s.Require(p.limit_threshold >= 0.0 && p.limit_threshold <= 1.0, "limit_threshold",
             "must be in [0, 1] (IR readings are normalised)");
   s.Read("visit_max_distance_m", &p.visit_max_distance_m);
-  s.Read("goal_scale_m", &p.goal_scale_m);
-  s.Require(p.goal_scale_m > 0.0, "goal_scale_m", "must be > 0");
+  s.ReadPositive("goal_scale_m", &p.goal_scale_m);
   s.Finish();
   return p;
 }

@@ -7,42 +7,30 @@
 namespace evoball::io {
 namespace {
 
-void Positive(ConfigReader& r, const char* key, double* value) {
-  r.Read(key, value);
-  r.Require(*value > 0.0, key, "must be positive, got " + std::to_string(*value));
-}
-
-void InRange(ConfigReader& r, const char* key, double* value, double lo, double hi,
-             const std::string& range) {
-  r.Read(key, value);
-  r.Require(*value >= lo && *value <= hi, key,
-            "must be in " + range + ", got " + std::to_string(*value));
-}
-
 void ReadPitch(ConfigReader& r, world::PitchParams* p) {
-  Positive(r, "length_m", &p->length_m);
-  Positive(r, "width_m", &p->width_m);
-  Positive(r, "wall_height_m", &p->wall_height_m);
-  Positive(r, "goal_width_m", &p->goal_width_m);
+  r.ReadPositive("length_m", &p->length_m);
+  r.ReadPositive("width_m", &p->width_m);
+  r.ReadPositive("wall_height_m", &p->wall_height_m);
+  r.ReadPositive("goal_width_m", &p->goal_width_m);
   r.Require(p->goal_width_m <= p->width_m, "goal_width_m", "must not exceed width_m");
-  Positive(r, "goal_height_m", &p->goal_height_m);
-  Positive(r, "goal_stripe_m", &p->goal_stripe_m);
+  r.ReadPositive("goal_height_m", &p->goal_height_m);
+  r.ReadPositive("goal_stripe_m", &p->goal_stripe_m);
   r.Require(p->goal_stripe_m <= p->goal_width_m, "goal_stripe_m", "must not exceed goal_width_m");
-  Positive(r, "centre_spot_from_goal_m", &p->centre_spot_from_goal_m);
+  r.ReadPositive("centre_spot_from_goal_m", &p->centre_spot_from_goal_m);
   r.Require(p->centre_spot_from_goal_m < p->length_m, "centre_spot_from_goal_m",
             "must be less than length_m");
   r.Finish();
 }
 
 void ReadRobot(ConfigReader& r, world::RobotParams* p) {
-  Positive(r, "radius_m", &p->radius_m);
-  Positive(r, "height_m", &p->height_m);
-  Positive(r, "mass_kg", &p->mass_kg);
-  Positive(r, "wheel_base_m", &p->wheel_base_m);
+  r.ReadPositive("radius_m", &p->radius_m);
+  r.ReadPositive("height_m", &p->height_m);
+  r.ReadPositive("mass_kg", &p->mass_kg);
+  r.ReadPositive("wheel_base_m", &p->wheel_base_m);
   r.Require(p->wheel_base_m <= 2.0 * p->radius_m, "wheel_base_m",
             "must not exceed the body diameter (2 radius_m)");
-  Positive(r, "control_step_s", &p->control_step_s);
-  Positive(r, "speed_unit_mps", &p->speed_unit_mps);
+  r.ReadPositive("control_step_s", &p->control_step_s);
+  r.ReadPositive("speed_unit_mps", &p->speed_unit_mps);
   if (r.Has("speed_levels")) {
     std::vector<int> levels;
     r.Read("speed_levels", &levels);
@@ -68,7 +56,7 @@ void ReadRobot(ConfigReader& r, world::RobotParams* p) {
       p->ir_angle_deg[i] = angles[i];
     }
   }
-  Positive(r, "camera_height_m", &p->camera_height_m);
+  r.ReadPositive("camera_height_m", &p->camera_height_m);
   r.Read("camera_forward_m", &p->camera_forward_m);
   r.Require(p->camera_forward_m >= 0.0 && p->camera_forward_m < p->radius_m, "camera_forward_m",
             "must be in [0, radius_m)");
@@ -81,13 +69,13 @@ void ReadRobot(ConfigReader& r, world::RobotParams* p) {
   r.Read("camera_vertical_spread_deg", &p->camera_vertical_spread_deg);
   r.Require(p->camera_vertical_spread_deg > 0.0 && p->camera_vertical_spread_deg < 90.0,
             "camera_vertical_spread_deg", "must be in (0, 90) degrees");
-  InRange(r, "camera_min_ball_fraction", &p->camera_min_ball_fraction, 0.0, 1.0, "[0, 1]");
+  r.ReadInRange("camera_min_ball_fraction", &p->camera_min_ball_fraction, 0.0, 1.0);
   r.Finish();
 }
 
 void ReadBall(ConfigReader& r, world::BallParams* p) {
-  Positive(r, "radius_m", &p->radius_m);
-  Positive(r, "mass_kg", &p->mass_kg);
+  r.ReadPositive("radius_m", &p->radius_m);
+  r.ReadPositive("mass_kg", &p->mass_kg);
   r.Finish();
 }
 

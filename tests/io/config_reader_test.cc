@@ -61,6 +61,30 @@ TEST(ConfigReaderTest, WrongTypeIsAnInputError) {
   EXPECT_THROW(neg.Read("u", &u), InputError);
 }
 
+TEST(ConfigReaderTest, RangeChecksNameLineKeyAndValue) {
+  auto r = ConfigReader::FromString("p: 0.5\nz: 0\nn: -0.25\nf: 1.5\n", "t.yaml");
+  double p = 0.0, z = 1.0, n = 0.0, f = 0.0, absent = 7.0;
+  r.ReadPositive("p", &p);
+  EXPECT_EQ(p, 0.5);
+  r.ReadNonNegative("z", &z);
+  EXPECT_EQ(z, 0.0);
+  r.ReadPositive("absent", &absent);  // absent keeps the default, which is checked too
+  EXPECT_EQ(absent, 7.0);
+  const auto message = [](auto&& read) -> std::string {
+    try {
+      read();
+    } catch (const InputError& e) {
+      return std::to_string(e.line()) + " " + e.key() + ": " + e.message();
+    }
+    return "no error";
+  };
+  EXPECT_EQ(message([&] { r.ReadPositive("z", &z); }), "2 z: must be > 0, got 0");
+  EXPECT_EQ(message([&] { r.ReadNonNegative("n", &n); }), "3 n: must be >= 0, got -0.25");
+  EXPECT_EQ(message([&] { r.ReadInRange("f", &f, 0.0, 1.0); }), "4 f: must be in [0, 1], got 1.5");
+  r.ReadInRange("p", &p, 0.0, 1.0);
+  EXPECT_EQ(p, 0.5);
+}
+
 TEST(ConfigReaderTest, MalformedYamlNamesLine) {
   try {
     ConfigReader::FromString("a: [1, 2\nb: 3\n", "bad.yaml");
