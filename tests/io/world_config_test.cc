@@ -84,7 +84,8 @@ TEST(WorldConfigTest, RangeErrorsNameTheKeyAndLine) {
     std::string part;
   };
   const Case cases[] = {
-      {"world:\n  pitch:\n    length_m: -0.8\n", 3, "world.pitch.length_m", "must be > 0, got -0.8"},
+      {"world:\n  pitch:\n    length_m: -0.8\n", 3, "world.pitch.length_m",
+       "must be > 0, got -0.8"},
       {"world:\n  pitch:\n    goal_width_m: 0.9\n", 3, "world.pitch.goal_width_m", "width_m"},
       {"world:\n  robot:\n    camera_fov_deg: 180\n", 3, "world.robot.camera_fov_deg", "(0, 180)"},
       {"world:\n  robot:\n    camera_fov_deg: 0\n", 3, "world.robot.camera_fov_deg", "(0, 180)"},
