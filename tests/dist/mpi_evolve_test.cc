@@ -81,7 +81,8 @@ class MpiTest : public ::testing::Test {
 #if defined(__SANITIZE_ADDRESS__)
     // the ranks' OpenMPI leaks sit in dlopen'd components without frame pointers, where the
     // fast unwinder stops; only full malloc stacks reach the frames tools/lsan.supp names
-    std::string asan = std::getenv("ASAN_OPTIONS") ? std::getenv("ASAN_OPTIONS") : "";
+    const char* env = std::getenv("ASAN_OPTIONS");
+    const std::string asan = env != nullptr ? env : "";
     if (asan.find("fast_unwind_on_malloc") == std::string::npos)
       setenv("ASAN_OPTIONS", (asan + (asan.empty() ? "" : ":") + "fast_unwind_on_malloc=0").c_str(),
              1);
