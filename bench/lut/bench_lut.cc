@@ -7,7 +7,8 @@
 
 #include <memory>
 
-#include "io/lut_config.h"
+#include "app/backend_setup.h"
+#include "config/lut_config.h"
 #include "io/sensor_tables.h"
 #include "sim/lut/calibration.h"
 #include "sim/lut/factory.h"
@@ -21,14 +22,14 @@ namespace {
 
 std::shared_ptr<const world::RobotModel> PlainModel() {
   static const std::shared_ptr<const world::RobotModel> m =
-      io::MakeRobotModel(world::WorldParams{}, io::TablePaths{}, {});
+      app::MakeRobotModel(world::WorldParams{}, config::TablePaths{}, {});
   return m;
 }
 
 std::shared_ptr<const world::RobotModel> SensorModel() {
   static const std::shared_ptr<const world::RobotModel> m = [] {
-    return io::MakeRobotModel(
-        world::WorldParams{}, io::TablePaths{},
+    return app::MakeRobotModel(
+        world::WorldParams{}, config::TablePaths{},
         world::MakeCharacterisedSensorFactory(io::LoadSensorCharacterisation({})));
   }();
   return m;

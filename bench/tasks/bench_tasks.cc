@@ -11,13 +11,14 @@
 #include <memory>
 #include <string>
 
+#include "app/backend_setup.h"
+#include "config/config_reader.h"
+#include "config/lut_config.h"
+#include "config/run_config.h"
+#include "config/task_config.h"
 #include "core/rng.h"
 #include "gp/evolution.h"
 #include "gp/operators.h"
-#include "io/config_reader.h"
-#include "io/lut_config.h"
-#include "io/run_config.h"
-#include "io/task_config.h"
 #include "sim/lut/factory.h"
 #include "tasks/controller.h"
 #include "tasks/reactive_controller.h"
@@ -29,9 +30,9 @@ namespace {
 const std::string kHomingConfig = std::string(EVOBALL_SOURCE_DIR) + "/configs/ball_homing.yaml";
 
 std::unique_ptr<tasks::RobotExperiment> LoadHoming() {
-  io::ConfigReader root = io::ConfigReader::FromFile(kHomingConfig);
-  auto exp = io::MakeRobotExperimentWith(root, "lut");
-  io::ReadRunConfig(root);
+  config::ConfigReader root = config::ConfigReader::FromFile(kHomingConfig);
+  auto exp = app::MakeRobotExperimentWith(root, "lut");
+  config::ReadRunConfig(root);
   root.Finish();
   return exp;
 }
@@ -55,8 +56,8 @@ void BM_GpControllerAllSensors(benchmark::State& state) {
   auto individual = std::make_shared<gp::Individual>(
       gp::GenerateIndividual(*exp->primitives(), static_cast<int>(state.range(0)), false, rng));
   tasks::GpController controller(individual, exp->config().kind.module);
-  io::ConfigReader root = io::ConfigReader::FromFile(kHomingConfig);
-  io::BackendSetup setup = io::ReadBackendSetup(root, "lut");
+  config::ConfigReader root = config::ConfigReader::FromFile(kHomingConfig);
+  app::BackendSetup setup = app::ReadBackendSetup(root, "lut");
   auto backend = setup.factory();
   const world::TrialStart start = exp->config().task.trials.starts[0];
   std::uint64_t trial = 0;
@@ -71,7 +72,7 @@ BENCHMARK(BM_GpControllerAllSensors)->Arg(8)->Arg(5)->Unit(benchmark::kMilliseco
 
 /// The plain scene: IR only (no virtual sensors), the reactive controller.
 void BM_PlainSceneReactive(benchmark::State& state) {
-  auto model = io::MakeRobotModel(world::WorldParams{}, io::TablePaths{}, {});
+  auto model = app::MakeRobotModel(world::WorldParams{}, config::TablePaths{}, {});
   auto backend = sim::MakeLutBackend(sim::LutParams{}, model);
   tasks::ReactiveController controller;
   world::TrialStart start;

@@ -11,12 +11,14 @@
 #include <string>
 #include <vector>
 
+#include "app/backend_setup.h"
 #include "cli/command.h"
+#include "config/bullet_config.h"
+#include "config/config_reader.h"
+#include "config/lut_config.h"
+#include "config/project_path.h"
 #include "core/error.h"
-#include "io/bullet_config.h"
-#include "io/config_reader.h"
 #include "io/files.h"
-#include "io/lut_config.h"
 #include "sim/bullet/factory.h"
 #include "sim/bullet/robustness.h"
 #include "sim/bullet/synthetic_model.h"
@@ -50,26 +52,26 @@ double WallSeconds() {
 
 // The bullet parameters of --config's `bullet:` section (if any) after the --set overrides.
 sim::BulletParams LoadParams(const BenchBulletOptions& o) {
-  io::ConfigReader root = o.config.empty() ? io::ConfigReader::FromString("{}", "--set")
-                                           : io::ConfigReader::FromFile(o.config);
+  config::ConfigReader root = o.config.empty() ? config::ConfigReader::FromString("{}", "--set")
+                                               : config::ConfigReader::FromFile(o.config);
   for (const std::string& s : o.sets) root.ApplyOverride(s);
   if (!root.Has("bullet")) return sim::BulletParams{};
-  io::ConfigReader section = root.Child("bullet");
-  return io::ReadBulletParams(section);
+  config::ConfigReader section = root.Child("bullet");
+  return config::ReadBulletParams(section);
 }
 
 std::shared_ptr<const world::RobotModel> LoadModel(const BenchBulletOptions& o,
                                                    std::string* which) {
-  io::TablePaths paths;
+  config::TablePaths paths;
   for (std::string* p : {&paths.ir_wall, &paths.ir_ball, &paths.ir_noise, &paths.odometry})
-    *p = io::ResolveProjectPath(*p);
+    *p = config::ResolveProjectPath(*p);
   const bool measured_present =
       std::filesystem::exists(paths.ir_wall) && std::filesystem::exists(paths.ir_ball) &&
       std::filesystem::exists(paths.ir_noise) && std::filesystem::exists(paths.odometry);
   if (o.tables == "measured" || (o.tables == "auto" && measured_present)) {
     *which = "measured (" + paths.ir_wall + ", " + paths.ir_ball + ", " + paths.ir_noise + ", " +
              paths.odometry + ")";
-    return io::MakeRobotModel(world::WorldParams{}, paths, {});
+    return app::MakeRobotModel(world::WorldParams{}, paths, {});
   }
   *which = "synthetic (sim/bullet/synthetic_model.h; the measured tables are not installed)";
   if (o.tables == "synthetic") *which = "synthetic (sim/bullet/synthetic_model.h)";

@@ -10,9 +10,10 @@
 #include <memory>
 #include <vector>
 
+#include "app/backend_setup.h"
 #include "cli/command.h"
+#include "config/lut_config.h"
 #include "core/error.h"
-#include "io/lut_config.h"
 #include "io/sensor_tables.h"
 #include "sim/lut/factory.h"
 #include "sim/lut/scene_bench.h"
@@ -52,9 +53,9 @@ EVOBALL_REGISTER_COMMAND(210, [](CLI::App& app, int* exit_status) {
     if (o->steps < 1) throw InputError("", 0, "--steps", "must be >= 1");
     if (o->repetitions < 1) throw InputError("", 0, "--repetitions", "must be >= 1");
     const world::WorldParams world;
-    auto plain = io::MakeRobotModel(world, io::TablePaths{}, {});
-    auto sensed = io::MakeRobotModel(
-        world, io::TablePaths{},
+    auto plain = app::MakeRobotModel(world, config::TablePaths{}, {});
+    auto sensed = app::MakeRobotModel(
+        world, config::TablePaths{},
         world::MakeCharacterisedSensorFactory(io::LoadSensorCharacterisation({})));
     auto a = sim::MakeLutBackend(sim::LutParams{}, plain);
     const double plain_rate = MedianStepsPerSecond(*a, *o);

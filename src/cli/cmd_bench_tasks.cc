@@ -12,14 +12,15 @@
 #include <string>
 #include <vector>
 
+#include "app/backend_setup.h"
 #include "cli/command.h"
+#include "config/config_reader.h"
+#include "config/lut_config.h"
+#include "config/run_config.h"
+#include "config/task_config.h"
 #include "core/rng.h"
 #include "gp/evolution.h"
 #include "gp/operators.h"
-#include "io/config_reader.h"
-#include "io/lut_config.h"
-#include "io/run_config.h"
-#include "io/task_config.h"
 #include "sim/lut/factory.h"
 #include "tasks/controller.h"
 #include "tasks/reactive_controller.h"
@@ -65,9 +66,9 @@ double StepsPerSecond(world::Backend& backend, tasks::Controller& controller,
 }
 
 std::unique_ptr<tasks::RobotExperiment> Load(const std::string& path) {
-  io::ConfigReader root = io::ConfigReader::FromFile(path);
-  auto exp = io::MakeRobotExperimentWith(root, "lut");
-  io::ReadRunConfig(root);
+  config::ConfigReader root = config::ConfigReader::FromFile(path);
+  auto exp = app::MakeRobotExperimentWith(root, "lut");
+  config::ReadRunConfig(root);
   root.Finish();
   return exp;
 }
@@ -80,8 +81,8 @@ int RunBenchTasks(const BenchTasksOptions& o) {
   // GP controllers, all sensors on (IR and odometry noise, characterised virtual sensors): a
   // random grow tree of depth 8 (348 nodes, larger than any evolved best-of-run) and of depth 5
   // (88 nodes, about the size of the largest evolved ones, 18-94 nodes).
-  io::ConfigReader root = io::ConfigReader::FromFile(o.config);
-  io::BackendSetup setup = io::ReadBackendSetup(root, "lut");
+  config::ConfigReader root = config::ConfigReader::FromFile(o.config);
+  app::BackendSetup setup = app::ReadBackendSetup(root, "lut");
   auto backend = setup.factory();
   std::vector<int> sizes;
   std::vector<double> gp_medians;
@@ -98,7 +99,7 @@ int RunBenchTasks(const BenchTasksOptions& o) {
   }
 
   // the plain scene: IR only, no virtual sensors, a reactive controller.
-  auto plain_model = io::MakeRobotModel(setup.world, io::TablePaths{}, {});
+  auto plain_model = app::MakeRobotModel(setup.world, config::TablePaths{}, {});
   auto plain = sim::MakeLutBackend(sim::LutParams{}, plain_model);
   tasks::ReactiveController reactive;
   world::TrialStart open = start;

@@ -9,9 +9,9 @@
 #include <string>
 
 #include "cli/command.h"
+#include "config/lut_config.h"
 #include "core/error.h"
 #include "io/files.h"
-#include "io/lut_config.h"
 #include "io/tables.h"
 #include "sim/lut/calibration.h"
 
@@ -42,7 +42,7 @@ void Fit(const CalibrateOptions& o) {
       "wheels: documented assumptions (docs/lut.md)",
       o.fit_samples, rep.wall_rms, rep.wall_iterations, o.cylinder_radius_mm, rep.ball_rms,
       rep.ball_iterations);
-  const std::string yaml = io::FormatReferenceModel(model, provenance);
+  const std::string yaml = config::FormatReferenceModel(model, provenance);
   fmt::print("{}", yaml);
   fmt::print("# noise sd estimate per 0.1 reading bucket:");
   for (double v : rep.noise_sd_by_bucket) fmt::print(" {:.4f}", v);
@@ -53,7 +53,7 @@ void Fit(const CalibrateOptions& o) {
 void Calibrate(const CalibrateOptions& o) {
   if (o.out.empty()) throw InputError("", 0, "--out", "is required (or use --fit-samples)");
   const sim::ReferenceModel model =
-      o.model.empty() ? sim::ReferenceModel{} : io::LoadReferenceModel(o.model);
+      o.model.empty() ? sim::ReferenceModel{} : config::LoadReferenceModel(o.model);
   const world::WorldParams world;
   const sim::CalibrationProtocol protocol;
   const sim::CalibrationTables t = sim::RunCalibration(model, world, protocol, o.seed);

@@ -11,14 +11,16 @@
 #include <string>
 #include <vector>
 
+#include "app/backend_setup.h"
 #include "cli/command.h"
+#include "config/run_config.h"
+#include "config/task_config.h"
 #include "core/error.h"
 #include "gp/evolution.h"
 #include "io/checkpoint.h"
 #include "io/files.h"
-#include "io/run_config.h"
+#include "io/primitive_file.h"
 #include "io/run_folder.h"
-#include "io/task_config.h"
 #include "io/trajectory.h"
 #include "tasks/hierarchy.h"
 #include "tasks/robot_experiment.h"
@@ -41,9 +43,9 @@ struct EvalOptions {
 int RunEval(const EvalOptions& o) {
   std::vector<std::string> sets = o.sets;
   if (o.repeats > 0) sets.push_back(fmt::format("trials.repeats={}", o.repeats));
-  io::ConfigReader root = io::LoadResolvedConfig(o.config, sets, o.seed);
-  auto experiment = io::MakeRobotExperimentWith(root, o.backend);
-  const io::RunConfig run = io::ReadRunConfig(root);
+  config::ConfigReader root = config::LoadResolvedConfig(o.config, sets, o.seed);
+  auto experiment = app::MakeRobotExperimentWith(root, o.backend);
+  const config::RunConfig run = config::ReadRunConfig(root);
   root.Finish();
   const tasks::RobotTaskConfig& config = experiment->config();
   const int trees = config.kind.hierarchical

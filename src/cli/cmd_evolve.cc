@@ -11,9 +11,12 @@
 #include <thread>
 #include <vector>
 
+#include "app/experiment_factory.h"
 #include "cli/build_info.h"
 #include "cli/command.h"
 #include "cli/progress.h"
+#include "config/config_reader.h"
+#include "config/run_config.h"
 #include "core/error.h"
 #include "core/thread_pool.h"
 #include "dist/mpi_evolve.h"
@@ -21,9 +24,6 @@
 #include "gp/evolution.h"
 #include "io/best_file.h"
 #include "io/checkpoint.h"
-#include "io/config_reader.h"
-#include "io/experiment_factory.h"
-#include "io/run_config.h"
 #include "io/run_folder.h"
 #include "tasks/experiment.h"
 
@@ -101,28 +101,28 @@ int RunEvolve(const EvolveOptions& o, const std::vector<std::string>& argv) {
   std::optional<io::RunFolder> folder;
   std::string config_text;
   std::string checkpoint_text;
-  std::optional<io::ConfigReader> root;
+  std::optional<config::ConfigReader> root;
   if (resuming) {
     folder = io::RunFolder::Open(o.resume);
     const std::string saved_name = folder->PathOf(io::kConfigFile);
     config_text = folder->Read(io::kConfigFile);
     if (!o.config.empty()) {
-      const io::ConfigReader given = io::LoadResolvedConfig(o.config, o.sets, seed_flag);
-      io::RequireSameConfig(config_text, saved_name, given.Dump(),
-                            o.config + " (with --set/--seed)");
+      const config::ConfigReader given = config::LoadResolvedConfig(o.config, o.sets, seed_flag);
+      config::RequireSameConfig(config_text, saved_name, given.Dump(),
+                                o.config + " (with --set/--seed)");
     } else {
-      io::RequireSameConfig(config_text, saved_name,
-                            io::ResolveOver(config_text, saved_name, o.sets, seed_flag),
-                            "the --set/--seed flags");
+      config::RequireSameConfig(config_text, saved_name,
+                                config::ResolveOver(config_text, saved_name, o.sets, seed_flag),
+                                "the --set/--seed flags");
     }
-    root = io::ConfigReader::FromString(config_text, saved_name);
+    root = config::ConfigReader::FromString(config_text, saved_name);
     checkpoint_text = folder->Read(io::kCheckpointFile);
   } else {
-    root = io::LoadResolvedConfig(o.config, o.sets, seed_flag);
+    root = config::LoadResolvedConfig(o.config, o.sets, seed_flag);
     config_text = root->Dump();
   }
-  std::unique_ptr<tasks::Experiment> experiment = io::MakeExperiment(*root);
-  const io::RunConfig run = io::ReadRunConfig(*root);
+  std::unique_ptr<tasks::Experiment> experiment = app::MakeExperiment(*root);
+  const config::RunConfig run = config::ReadRunConfig(*root);
   root->Finish();
 
   const int threads = o.threads > 0

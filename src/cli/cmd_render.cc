@@ -11,10 +11,10 @@
 #include <vector>
 
 #include "cli/command.h"
+#include "config/config_reader.h"
+#include "config/render_config.h"
 #include "core/error.h"
-#include "io/config_reader.h"
 #include "io/image_io.h"
-#include "io/render_config.h"
 #include "render/factory.h"
 #include "render/line_camera.h"
 #include "world/params.h"
@@ -31,7 +31,7 @@ struct RenderOptions {
   std::string out = "strip.png";
   std::string config;
   std::vector<std::string> sets;
-  std::string appearance = io::kDefaultAppearancePath;
+  std::string appearance = config::kDefaultAppearancePath;
   std::uint64_t seed = 1;
   int scale = 8;
   int height = 32;
@@ -65,19 +65,19 @@ std::vector<double> Numbers(const std::string& flag, const std::string& text, st
 int Run(const RenderOptions& o) {
   world::WorldParams world;
   render::CameraParams camera;
-  io::ConfigReader root = o.config.empty() ? io::ConfigReader::FromString("{}", "--set")
-                                           : io::ConfigReader::FromFile(o.config);
+  config::ConfigReader root = o.config.empty() ? config::ConfigReader::FromString("{}", "--set")
+                                               : config::ConfigReader::FromFile(o.config);
   for (const std::string& s : o.sets) root.ApplyOverride(s);
   if (o.pixels != 0 && o.pixels != 64 && o.pixels != 32 && o.pixels != 16)
     throw InputError("", 0, "--pixels", "expected 64, 32 or 16, got " + std::to_string(o.pixels));
   if (root.Has("camera")) {
-    io::ConfigReader section = root.Child("camera");
-    io::ReadCameraConfig(section, &camera, &world.robot);
+    config::ConfigReader section = root.Child("camera");
+    config::ReadCameraConfig(section, &camera, &world.robot);
   }
   if (o.pixels != 0) camera.output_pixels = o.pixels;
   if (o.no_iris) camera.iris = false;
   camera.seed = o.seed;
-  const render::SceneAppearance appearance = io::LoadAppearance(o.appearance);
+  const render::SceneAppearance appearance = config::LoadAppearance(o.appearance);
 
   const std::vector<double> p = Numbers("--pose", o.pose, 3);
   const Pose2 robot{p[0], p[1], DegToRad(p[2])};

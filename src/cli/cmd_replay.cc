@@ -12,11 +12,11 @@
 #include <vector>
 
 #include "cli/command.h"
+#include "config/render_config.h"
 #include "core/error.h"
 #include "io/files.h"
-#include "io/render_config.h"
-#include "io/replay_page.h"
 #include "io/trajectory_reader.h"
+#include "report/replay_page.h"
 
 namespace evoball::cli {
 namespace {
@@ -27,7 +27,7 @@ struct ReplayCliOptions {
   std::string config;
   std::vector<std::string> sets;
   std::vector<std::string> labels;
-  std::string appearance = io::kDefaultAppearancePath;
+  std::string appearance = config::kDefaultAppearancePath;
   std::string title;
   int max_trials = 0;
   int dash_every = 5;
@@ -43,12 +43,12 @@ int RunReplay(const ReplayCliOptions& o) {
                      fmt::format("{} labels for {} trajectories (give one per trajectory or none)",
                                  o.labels.size(), o.trajectories.size()));
   if (o.max_trials < 0) throw InputError("", 0, "--max-trials", "must be >= 0");
-  io::ReplayOptions page;
+  report::ReplayOptions page;
   page.dash_every = o.dash_every;
   page.speed_sps = o.speed_sps;
-  std::vector<io::ReplayTrack> tracks;
+  std::vector<report::ReplayTrack> tracks;
   for (std::size_t i = 0; i < o.trajectories.size(); ++i) {
-    io::ReplayTrack track;
+    report::ReplayTrack track;
     track.trajectory = io::LoadTrajectory(o.trajectories[i]);
     if (o.max_trials > 0 && static_cast<int>(track.trajectory.trials.size()) > o.max_trials)
       track.trajectory.trials.resize(o.max_trials);
@@ -60,22 +60,22 @@ int RunReplay(const ReplayCliOptions& o) {
   page.title = o.title.empty()
                    ? fmt::format("evoball replay: {}", tracks.front().trajectory.meta.task)
                    : o.title;
-  const io::ReplayScene scene = io::LoadReplayScene(o.config, o.sets, o.appearance);
+  const report::ReplayScene scene = report::LoadReplayScene(o.config, o.sets, o.appearance);
   // Checks the page data before the (slow) rendering.
-  io::ReplayViewerHtml(tracks, scene.world, page);
+  report::ReplayViewerHtml(tracks, scene.world, page);
   if (!o.no_camera) {
     setenv("LP_NUM_THREADS", "0", 0);  // llvmpipe on the calling thread: fastest for tiny images
-    io::ReplayRenderOptions render;
+    report::ReplayRenderOptions render;
     render.motion = !o.still && scene.camera.motion_blur;
     render.seed = o.seed;
     std::string why;
-    if (!io::AddReplayFrames(scene, render, &tracks, &why))
+    if (!report::AddReplayFrames(scene, render, &tracks, &why))
       std::fprintf(stderr,
                    "evoball: warning: no camera frames (%s); the page shows the pitch only "
                    "(--no-camera silences this)\n",
                    why.c_str());
   }
-  const std::string html = io::FormatReplayPage(tracks, scene.world, page);
+  const std::string html = report::FormatReplayPage(tracks, scene.world, page);
   io::WriteFileAtomic(o.html, html, io::Durability::kRename);
   std::size_t trials = 0;
   for (const auto& t : tracks) trials += t.trajectory.trials.size();

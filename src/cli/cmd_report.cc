@@ -12,11 +12,11 @@
 #include <vector>
 
 #include "cli/command.h"
+#include "config/render_config.h"
 #include "io/files.h"
-#include "io/render_config.h"
-#include "io/replay_page.h"
-#include "io/report_page.h"
 #include "io/trajectory_reader.h"
+#include "report/replay_page.h"
+#include "report/report_page.h"
 
 namespace evoball::cli {
 namespace {
@@ -26,38 +26,38 @@ struct ReportCliOptions {
   std::string html;
   std::string config;
   std::vector<std::string> sets;
-  std::string appearance = io::kDefaultAppearancePath;
+  std::string appearance = config::kDefaultAppearancePath;
   int max_trials = 0;
   std::uint64_t seed = 1;
   bool no_camera = false;
 };
 
 int RunReport(const ReportCliOptions& o) {
-  const io::ReportKind kind = io::DetectReportKind(o.dir);
-  std::vector<io::ReplayTrack> tracks;
-  for (const std::string& path : io::ReportTrajectoryFiles(o.dir, kind)) {
-    io::ReplayTrack track;
+  const report::ReportKind kind = report::DetectReportKind(o.dir);
+  std::vector<report::ReplayTrack> tracks;
+  for (const std::string& path : report::ReportTrajectoryFiles(o.dir, kind)) {
+    report::ReplayTrack track;
     track.trajectory = io::LoadTrajectory(path);
     if (o.max_trials > 0 && static_cast<int>(track.trajectory.trials.size()) > o.max_trials)
       track.trajectory.trials.resize(o.max_trials);
     track.label = fmt::format("{} \u00b7 {}", track.trajectory.meta.backend, path);
     tracks.push_back(std::move(track));
   }
-  const std::string config = o.config.empty() ? io::ReportConfigPath(o.dir, kind) : o.config;
-  const io::ReplayScene scene = io::LoadReplayScene(config, o.sets, o.appearance);
+  const std::string config = o.config.empty() ? report::ReportConfigPath(o.dir, kind) : o.config;
+  const report::ReplayScene scene = report::LoadReplayScene(config, o.sets, o.appearance);
   if (!tracks.empty() && !o.no_camera) {
     setenv("LP_NUM_THREADS", "0", 0);  // llvmpipe on the calling thread: fastest for tiny images
-    io::ReplayRenderOptions render;
+    report::ReplayRenderOptions render;
     render.motion = scene.camera.motion_blur;
     render.seed = o.seed;
     std::string why;
-    if (!io::AddReplayFrames(scene, render, &tracks, &why))
+    if (!report::AddReplayFrames(scene, render, &tracks, &why))
       std::fprintf(stderr, "evoball: warning: no camera frames (%s)\n", why.c_str());
   }
-  const std::string html = io::FormatReportPage(o.dir, kind, tracks, scene.world);
+  const std::string html = report::FormatReportPage(o.dir, kind, tracks, scene.world);
   io::WriteFileAtomic(o.html, html, io::Durability::kRename);
   fmt::print("wrote {} ({} report, {} trajectories, {} KB)\n", o.html,
-             kind == io::ReportKind::kRun ? "run" : "study", tracks.size(),
+             kind == report::ReportKind::kRun ? "run" : "study", tracks.size(),
              (html.size() + 1023) / 1024);
   return 0;
 }

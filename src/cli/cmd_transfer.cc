@@ -11,15 +11,17 @@
 #include <string>
 #include <vector>
 
+#include "app/backend_setup.h"
 #include "cli/command.h"
+#include "config/config_reader.h"
+#include "config/run_config.h"
+#include "config/task_config.h"
 #include "core/error.h"
-#include "io/config_reader.h"
 #include "io/files.h"
-#include "io/run_config.h"
+#include "io/primitive_file.h"
 #include "io/run_folder.h"
-#include "io/task_config.h"
 #include "io/trajectory.h"
-#include "io/transfer_report.h"
+#include "report/transfer_report.h"
 #include "tasks/hierarchy.h"
 #include "tasks/robot_experiment.h"
 #include "tasks/transfer.h"
@@ -83,13 +85,13 @@ Side MakeSide(const TransferOptions& o, const std::string& backend,
     side.sets.push_back("camera.noise.prnu_sd=0");
   }
   side.sets.insert(side.sets.end(), side_sets.begin(), side_sets.end());
-  io::ConfigReader root = io::LoadResolvedConfig(o.config, side.sets, o.seed);
+  config::ConfigReader root = config::LoadResolvedConfig(o.config, side.sets, o.seed);
   if (root.Has("sensors")) {
-    io::ConfigReader s = root.Child("sensors");
+    config::ConfigReader s = root.Child("sensors");
     if (s.Has("source")) s.Read("source", &side.sensors);
   }
-  side.experiment = io::MakeRobotExperimentWith(root, backend);
-  side.seed = io::ReadRunConfig(root).seed;
+  side.experiment = app::MakeRobotExperimentWith(root, backend);
+  side.seed = config::ReadRunConfig(root).seed;
   root.Finish();
   return side;
 }
@@ -164,10 +166,10 @@ int RunTransfer(const TransferOptions& o, const std::string& command) {
           io::FormatTrajectoryCsv(run->records, meta));
     }
   io::WriteFileAtomic(out + "/trials.csv",
-                      io::FormatTransferTrialsCsv(transfers, config.kind.task));
+                      report::FormatTransferTrialsCsv(transfers, config.kind.task));
   io::WriteFileAtomic(out + "/controllers.csv",
-                      io::FormatTransferControllersCsv(transfers, config.kind.task));
-  io::TransferStudyInfo info;
+                      report::FormatTransferControllersCsv(transfers, config.kind.task));
+  report::TransferStudyInfo info;
   info.config = o.config;
   info.task = config.kind.name;
   info.command = command;
@@ -178,7 +180,7 @@ int RunTransfer(const TransferOptions& o, const std::string& command) {
   info.from_sensors = from.sensors;
   info.to_sensors = to.sensors;
   const std::string summary =
-      io::FormatTransferSummary(transfers, config.kind.task, sim2real, info);
+      report::FormatTransferSummary(transfers, config.kind.task, sim2real, info);
   io::WriteFileAtomic(out + "/summary.md", summary);
   fmt::print("{}\nwrote {}\n", summary, out);
   return 0;

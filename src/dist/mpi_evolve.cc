@@ -9,6 +9,9 @@
 #include <memory>
 #include <sstream>
 
+#include "app/experiment_factory.h"
+#include "config/config_reader.h"
+#include "config/run_config.h"
 #include "core/error.h"
 #include "core/rng.h"
 #include "core/thread_pool.h"
@@ -16,10 +19,7 @@
 #include "gp/sexpr.h"
 #include "io/best_file.h"
 #include "io/checkpoint.h"
-#include "io/config_reader.h"
-#include "io/experiment_factory.h"
 #include "io/files.h"
-#include "io/run_config.h"
 #include "io/run_folder.h"
 
 namespace evoball::dist {
@@ -167,15 +167,17 @@ int RunMpiEvolve(MpiSession& session, const MpiEvolveOptions& options) {
   if (resume) {
     config_name = options.resume + "/" + io::kConfigFile;
     const std::string saved = io::ReadFile(config_name);
-    config_text = io::ResolveOver(saved, config_name, options.sets, options.seed);
-    io::RequireSameConfig(saved, config_name, config_text, "the saved config with --set/--seed");
+    config_text = config::ResolveOver(saved, config_name, options.sets, options.seed);
+    config::RequireSameConfig(saved, config_name, config_text,
+                              "the saved config with --set/--seed");
   } else {
     config_name = options.config_path;
-    config_text = io::LoadResolvedConfig(options.config_path, options.sets, options.seed).Dump();
+    config_text =
+        config::LoadResolvedConfig(options.config_path, options.sets, options.seed).Dump();
   }
-  io::ConfigReader root = io::ConfigReader::FromString(config_text, config_name);
-  std::unique_ptr<tasks::Experiment> experiment = io::MakeExperiment(root);
-  const io::RunConfig run = io::ReadRunConfig(root);
+  config::ConfigReader root = config::ConfigReader::FromString(config_text, config_name);
+  std::unique_ptr<tasks::Experiment> experiment = app::MakeExperiment(root);
+  const config::RunConfig run = config::ReadRunConfig(root);
   root.Finish();
   gp::GpParams params = experiment->gp_params();
   if (params.islands.count != 1 && params.islands.count != ranks)

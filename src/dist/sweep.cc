@@ -8,8 +8,8 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "config/config_reader.h"
 #include "core/error.h"
-#include "io/config_reader.h"
 #include "io/files.h"
 #include "io/run_folder.h"
 
@@ -78,7 +78,7 @@ std::string Describe(const SweepPlan& plan, const SweepOutcome& o) {
 }  // namespace
 
 SweepPlan ReadSweepPlan(const std::string& path) {
-  io::ConfigReader root = io::ConfigReader::FromFile(path);
+  config::ConfigReader root = config::ConfigReader::FromFile(path);
   SweepPlan plan;
   std::vector<std::string> configs, backends;
   std::vector<int> seeds, seed_range;

@@ -61,7 +61,7 @@ struct GpParams {
   /// Throws InputError (key = the offending parameter, e.g. "gp.mutation") when inconsistent:
   /// probabilities outside [0,1] or not summing to 1, depth limits that cannot hold, a grid
   /// that does not fit the population, ... file and line come from the caller (see
-  /// io::ReadGpParams, which re-throws with the location of the key).
+  /// config::ReadGpParams, which re-throws with the location of the key).
   void Validate() const;
 };
 

@@ -21,6 +21,8 @@
 #include "world/visibility.h"
 
 namespace evoball::io {
+
+using config::ConfigReader;
 namespace {
 
 namespace fs = std::filesystem;

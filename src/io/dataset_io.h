@@ -6,14 +6,14 @@
 
 #include <string>
 
-#include "io/config_reader.h"
+#include "config/config_reader.h"
 #include "vision/dataset.h"
 
 namespace evoball::io {
 
 /// Reads a dataset generator config (the whole document) over the defaults, validates it and
 /// rejects unknown keys. Throws InputError (file, line, dotted key).
-vision::DatasetConfig ReadDatasetConfig(ConfigReader& root);
+vision::DatasetConfig ReadDatasetConfig(config::ConfigReader& root);
 
 /// Loads and reads a config file, applying "key=value" overrides first.
 vision::DatasetConfig LoadDatasetConfig(const std::string& path,

@@ -115,17 +115,6 @@ bool FileExists(const std::string& path) {
   return fs::is_regular_file(path, ec);
 }
 
-std::string ResolveProjectPath(const std::string& path) {
-  if (path.empty() || FileExists(path) || fs::path(path).is_absolute()) return path;
-  if (const char* src = std::getenv("EVOBALL_SOURCE_DIR")) {
-    const std::string candidate = (fs::path(src) / path).string();
-    if (FileExists(candidate)) return candidate;
-  }
-  const std::string built = (fs::path(EVOBALL_PROJECT_DIR) / path).string();
-  if (FileExists(built)) return built;
-  return path;
-}
-
 PathState InspectPath(const std::string& path) {
   std::error_code ec;
   const auto status = fs::status(path, ec);

@@ -30,11 +30,6 @@ void EnsureDirectory(const std::string& path);
 /// True when path names an existing regular file.
 bool FileExists(const std::string& path);
 
-/// Where a project-relative file (a shipped table, sensor or asset: "data/ir_wall.txt") is: path
-/// as given when it exists or is absolute, else under $EVOBALL_SOURCE_DIR, else under the source
-/// tree evoball was built from; path unchanged when none exists (so errors name it as given).
-std::string ResolveProjectPath(const std::string& path);
-
 /// What is at a prospective run-folder path (advisory: the answer may change right after).
 enum class PathState {
   kAbsent,             ///< nothing there

@@ -6,14 +6,17 @@
 #include <filesystem>
 #include <string_view>
 
+#include "config/config_reader.h"
+#include "config/gp_config.h"
+#include "config/project_path.h"
 #include "core/error.h"
 #include "core/hash.h"
 #include "gp/sexpr.h"
-#include "io/config_reader.h"
 #include "io/files.h"
-#include "io/gp_config.h"
 
 namespace evoball::io {
+
+using config::ConfigReader;
 namespace {
 
 constexpr int kSensorFormatVersion = 1;
@@ -123,11 +126,12 @@ std::string FormatSensor(const vision::Sensor& s) {
                  "  validation_split: {}\n  seed: {}\n  generation: {}\n  generations_run: {}\n"
                  "  train_fitness: {}\n  validation_fitness: {}\n  anomalous_removed: {}\n"
                  "  config: {}\n  generator: {}\n",
-                 YamlQuoted(p.dataset), YamlQuoted(p.dataset_hash), YamlQuoted(p.train_split),
-                 YamlQuoted(p.validation_split), p.seed, p.generation, p.generations_run,
-                 p.train_fitness, p.validation_fitness, p.anomalous_removed, YamlQuoted(p.config),
-                 YamlQuoted(p.generator));
-  fmt::format_to(out, "tree: {}\n", YamlQuoted(gp::ToSexpr(s.tree, *s.primitives)));
+                 config::YamlQuoted(p.dataset), config::YamlQuoted(p.dataset_hash),
+                 config::YamlQuoted(p.train_split), config::YamlQuoted(p.validation_split), p.seed,
+                 p.generation, p.generations_run, p.train_fitness, p.validation_fitness,
+                 p.anomalous_removed, config::YamlQuoted(p.config),
+                 config::YamlQuoted(p.generator));
+  fmt::format_to(out, "tree: {}\n", config::YamlQuoted(gp::ToSexpr(s.tree, *s.primitives)));
   return t;
 }
 
@@ -200,7 +204,8 @@ void WriteSensor(const std::string& path, const vision::Sensor& sensor) {
 
 std::string ResolveSensorPath(const std::string& name_or_path) {
   if (FileExists(name_or_path)) return name_or_path;
-  const std::string rel = ResolveProjectPath("data/sensors/trained/" + name_or_path + ".yaml");
+  const std::string rel =
+      config::ResolveProjectPath("data/sensors/trained/" + name_or_path + ".yaml");
   if (FileExists(rel)) return rel;
   throw InputError(name_or_path, 0, "",
                    "no such sensor file, and no trained sensor of that name in " + rel);

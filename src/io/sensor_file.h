@@ -7,15 +7,16 @@
 #include <string>
 #include <vector>
 
-#include "io/config_reader.h"
+#include "config/config_reader.h"
+#include "config/project_path.h"
 #include "vision/sensor.h"
 #include "vision/train.h"
 
 namespace evoball::io {
 
 /// Reads a sensor training config (configs/sensors/*.yaml, the whole document) over the
-/// defaults, with its `gp:` section through io::ReadGpParams; unknown keys are errors.
-vision::TrainConfig ReadTrainConfig(ConfigReader& root);
+/// defaults, with its `gp:` section through config::ReadGpParams; unknown keys are errors.
+vision::TrainConfig ReadTrainConfig(config::ConfigReader& root);
 /// Loads a training config file after applying "key=value" overrides.
 vision::TrainConfig LoadTrainConfig(const std::string& path,
                                     const std::vector<std::string>& overrides = {});
@@ -29,7 +30,7 @@ vision::Sensor ParseSensor(const std::string& text, const std::string& name,
 /// Writes a sensor file atomically.
 void WriteSensor(const std::string& path, const vision::Sensor& sensor);
 /// Where a sensor name or path resolves: an existing file as given, else
-/// data/sensors/trained/<name>.yaml found by ResolveProjectPath (io/files.h).
+/// data/sensors/trained/<name>.yaml found by config::ResolveProjectPath (io/files.h).
 std::string ResolveSensorPath(const std::string& name_or_path);
 /// Loads a sensor by name or path (see ResolveSensorPath, ParseSensor).
 vision::Sensor LoadSensor(const std::string& name_or_path, int expected_pixels = 0);

@@ -7,12 +7,15 @@
 #include <utility>
 #include <vector>
 
+#include "config/config_reader.h"
+#include "config/project_path.h"
 #include "core/error.h"
-#include "io/config_reader.h"
 #include "io/files.h"
 #include "world/visibility.h"
 
 namespace evoball::io {
+
+using config::ConfigReader;
 namespace {
 
 using world::EdgeState;
@@ -159,7 +162,7 @@ void FormatEntries(std::string& out, const std::vector<world::SensorTable>& tabl
   out += "classes:\n";
   for (int k = 0; k < static_cast<int>(tables.size()); ++k) {
     const world::SensorTable& t = tables[k];
-    out += "  - class: " + YamlQuoted(world::ImageClassName(k)) + "\n";
+    out += "  - class: " + config::YamlQuoted(world::ImageClassName(k)) + "\n";
     if (!t.axes.empty()) {
       out += "    axes:\n";
       for (const auto& a : t.axes)
@@ -218,7 +221,7 @@ std::string FormatDetectorTable(const world::DetectorCharacterisation& table,
                                 std::string_view sensor) {
   std::string out = "# virtual-sensor table (docs/formats.md); written by evoball\n";
   out += "sensor: " + std::string(sensor) + "\n";
-  out += "provenance: " + YamlQuoted(table.provenance) + "\n";
+  out += "provenance: " + config::YamlQuoted(table.provenance) + "\n";
   FormatEntries(out, table.classes, "p_correct");
   return out;
 }
@@ -226,7 +229,7 @@ std::string FormatDetectorTable(const world::DetectorCharacterisation& table,
 std::string FormatPositionTable(const world::PositionCharacterisation& table) {
   std::string out = "# virtual-sensor table (docs/formats.md); written by evoball\n";
   out += "sensor: ball_position\n";
-  out += "provenance: " + YamlQuoted(table.provenance) + "\n";
+  out += "provenance: " + config::YamlQuoted(table.provenance) + "\n";
   out += "outputs: " + NumberList(table.outputs.data(), table.outputs.size()) + "\n";
   FormatEntries(out, table.classes, "probabilities");
   return out;
@@ -257,9 +260,11 @@ SensorTablePaths ReadSensorTablePaths(ConfigReader& section) {
 std::shared_ptr<const world::SensorCharacterisation> LoadSensorCharacterisation(
     const SensorTablePaths& paths) {
   auto s = std::make_shared<world::SensorCharacterisation>();
-  s->ball_detector = ReadDetectorTable(ResolveProjectPath(paths.ball_detector), "ball_detector");
-  s->goal_detector = ReadDetectorTable(ResolveProjectPath(paths.goal_detector), "goal_detector");
-  s->ball_position = ReadPositionTable(ResolveProjectPath(paths.ball_position));
+  s->ball_detector =
+      ReadDetectorTable(config::ResolveProjectPath(paths.ball_detector), "ball_detector");
+  s->goal_detector =
+      ReadDetectorTable(config::ResolveProjectPath(paths.goal_detector), "goal_detector");
+  s->ball_position = ReadPositionTable(config::ResolveProjectPath(paths.ball_position));
   return s;
 }
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <string_view>
 
-#include "io/config_reader.h"
+#include "config/config_reader.h"
 #include "world/sensor_characterisation.h"
 
 namespace evoball::io {
@@ -48,7 +48,7 @@ struct SensorTablePaths {
 
 /// Reads a `sensor_tables:` config mapping (keys ball_detector, goal_detector, ball_position:
 /// file paths) over the defaults; unknown keys are errors.
-SensorTablePaths ReadSensorTablePaths(ConfigReader& section);
+SensorTablePaths ReadSensorTablePaths(config::ConfigReader& section);
 
 /// Loads all three tables, ready to share between workers.
 std::shared_ptr<const world::SensorCharacterisation> LoadSensorCharacterisation(

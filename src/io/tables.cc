@@ -10,6 +10,7 @@
 #include <optional>
 #include <vector>
 
+#include "config/project_path.h"
 #include "core/error.h"
 #include "io/files.h"
 
@@ -357,11 +358,11 @@ world::OdometryTable ReadOdometryTable(const std::string& path) {
   return ParseOdometryTable(ReadFile(path), path);
 }
 
-world::IrTables ReadIrTables(const TablePaths& paths) {
+world::IrTables ReadIrTables(const config::TablePaths& paths) {
   world::IrTables t;
-  t.wall = ReadIrObjectTable(ResolveProjectPath(paths.ir_wall));
-  t.ball = ReadIrObjectTable(ResolveProjectPath(paths.ir_ball));
-  t.noise = ReadIrNoiseTable(ResolveProjectPath(paths.ir_noise));
+  t.wall = ReadIrObjectTable(config::ResolveProjectPath(paths.ir_wall));
+  t.ball = ReadIrObjectTable(config::ResolveProjectPath(paths.ir_ball));
+  t.noise = ReadIrNoiseTable(config::ResolveProjectPath(paths.ir_noise));
   return t;
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <string_view>
 
+#include "config/lut_config.h"
 #include "world/ir_model.h"
 #include "world/odometry_model.h"
 
@@ -35,16 +36,8 @@ world::IrNoiseTable ReadIrNoiseTable(const std::string& path);
 /// Reads and parses an odometry table file.
 world::OdometryTable ReadOdometryTable(const std::string& path);
 
-/// Paths of the four tables a RobotModel needs.
-struct TablePaths {
-  std::string ir_wall = "data/ir_wall.txt";    ///< IR table of the wall
-  std::string ir_ball = "data/ir_ball.txt";    ///< IR table of the ball
-  std::string ir_noise = "data/ir_noise.txt";  ///< IR noise table
-  std::string odometry = "data/odometry.txt";  ///< odometry table
-};
-
 /// Reads the three IR tables.
-world::IrTables ReadIrTables(const TablePaths& paths);
+world::IrTables ReadIrTables(const config::TablePaths& paths);
 
 /// Parses a Nolfi/Miglino sample file (header `8 180 20 5 2`, then `TURN t` blocks of 180 lines
 /// of 8 readings, an optional final `END`) into an IR object table. Orientation k of the sample

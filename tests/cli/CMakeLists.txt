@@ -9,7 +9,7 @@ if(cli_browser_tests)
 endif()
 if(cli_tests)
   evoball_test(cli_test SOURCES ${cli_tests} ${PROJECT_SOURCE_DIR}/src/cli/cli_progress.cc
-               LIBS evoball_io evoball_tasks evoball_vision evoball_render evoball_sim_bullet
+               LIBS evoball_report evoball_app evoball_io evoball_config evoball_tasks evoball_vision evoball_render evoball_sim_bullet
                     evoball_sim_lut evoball_world evoball_gp evoball_core fmt::fmt spdlog::spdlog
                     nlohmann_json::nlohmann_json)
   add_dependencies(cli_test evoball)
@@ -17,7 +17,7 @@ endif()
 if(cli_browser_tests)
   add_executable(cli_browser_test ${cli_browser_tests})
   evoball_target_options(cli_browser_test)
-  target_link_libraries(cli_browser_test PRIVATE evoball_io evoball_tasks evoball_vision
+  target_link_libraries(cli_browser_test PRIVATE evoball_report evoball_app evoball_io evoball_config evoball_tasks evoball_vision
                         evoball_render evoball_sim_bullet evoball_sim_lut evoball_world evoball_gp
                         evoball_core opencv::imgcodecs opencv::imgproc opencv::core GTest::gtest
                         GTest::gtest_main)

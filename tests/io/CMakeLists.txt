@@ -1,4 +1,4 @@
 file(GLOB io_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 evoball_test(io_test SOURCES ${io_tests}
-             LIBS evoball_io evoball_tasks evoball_vision evoball_render evoball_sim_bullet
+             LIBS evoball_report evoball_app evoball_io evoball_config evoball_tasks evoball_vision evoball_render evoball_sim_bullet
                   evoball_sim_lut evoball_world evoball_gp evoball_core)

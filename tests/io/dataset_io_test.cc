@@ -10,7 +10,7 @@
 #include "core/hash.h"
 #include "core/rng.h"
 #include "io/files.h"
-#include "test_dir.h"
+#include "support/test_dir.h"
 
 namespace evoball::io {
 namespace {
@@ -150,13 +150,14 @@ TEST(DatasetConfigIo, RoundTripsAndRejectsBadKeys) {
   c.motion.spin = true;
   c.lighting.shade_probability = 0.125;
   c.sampling.goal_offsets_m = {-0.1, 0.3};
-  ConfigReader r = ConfigReader::FromString(DatasetConfigYaml(c), "x.yaml");
+  config::ConfigReader r = config::ConfigReader::FromString(DatasetConfigYaml(c), "x.yaml");
   const vision::DatasetConfig back = ReadDatasetConfig(r);
   EXPECT_EQ(DatasetConfigYaml(back), DatasetConfigYaml(c));
   EXPECT_TRUE(back.motion.spin);
   EXPECT_EQ(back.sampling.goal_offsets_m, c.sampling.goal_offsets_m);
 
-  ConfigReader typo = ConfigReader::FromString("seed: 1\nlighting:\n  light_mni: 0.5\n", "t.yaml");
+  config::ConfigReader typo =
+      config::ConfigReader::FromString("seed: 1\nlighting:\n  light_mni: 0.5\n", "t.yaml");
   try {
     ReadDatasetConfig(typo);
     FAIL();
@@ -164,7 +165,7 @@ TEST(DatasetConfigIo, RoundTripsAndRejectsBadKeys) {
     EXPECT_EQ(e.key(), "lighting.light_mni");
     EXPECT_EQ(e.line(), 3);
   }
-  ConfigReader bad = ConfigReader::FromString("splits:\n  train: 0\n", "b.yaml");
+  config::ConfigReader bad = config::ConfigReader::FromString("splits:\n  train: 0\n", "b.yaml");
   try {
     ReadDatasetConfig(bad);
     FAIL();
@@ -172,7 +173,7 @@ TEST(DatasetConfigIo, RoundTripsAndRejectsBadKeys) {
     EXPECT_EQ(e.key(), "splits.train");
     EXPECT_EQ(e.line(), 2);
   }
-  ConfigReader pixels = ConfigReader::FromString("pixels: [32, 24]\n", "p.yaml");
+  config::ConfigReader pixels = config::ConfigReader::FromString("pixels: [32, 24]\n", "p.yaml");
   EXPECT_THROW(ReadDatasetConfig(pixels), InputError);
 }
 

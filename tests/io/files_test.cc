@@ -7,8 +7,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include "config/project_path.h"
 #include "core/error.h"
-#include "test_dir.h"
+#include "support/test_dir.h"
 
 namespace evoball::io {
 namespace {
@@ -118,11 +119,11 @@ TEST(FilesTest, ProjectPathsResolveFromAnyWorkingDirectory) {
   const evoball::io::TestDir dir;
   const std::filesystem::path before = std::filesystem::current_path();
   std::filesystem::current_path(dir.path());
-  const std::string table = evoball::io::ResolveProjectPath("data/ir_wall.txt");
-  const std::string missing = evoball::io::ResolveProjectPath("data/no_such_table.txt");
+  const std::string table = evoball::config::ResolveProjectPath("data/ir_wall.txt");
+  const std::string missing = evoball::config::ResolveProjectPath("data/no_such_table.txt");
   std::filesystem::current_path(before);
   EXPECT_TRUE(evoball::io::FileExists(table)) << table;
   EXPECT_NE(table, "data/ir_wall.txt");
   EXPECT_EQ(missing, "data/no_such_table.txt");
-  EXPECT_EQ(evoball::io::ResolveProjectPath("/no/such/file"), "/no/such/file");
+  EXPECT_EQ(evoball::config::ResolveProjectPath("/no/such/file"), "/no/such/file");
 }

@@ -9,7 +9,7 @@
 #include "core/error.h"
 #include "core/hash.h"
 #include "io/files.h"
-#include "test_dir.h"
+#include "support/test_dir.h"
 
 namespace evoball::io {
 namespace {

@@ -5,7 +5,7 @@
 #include "core/error.h"
 #include "gp/sexpr.h"
 #include "io/files.h"
-#include "test_dir.h"
+#include "support/test_dir.h"
 
 namespace evoball::io {
 namespace {
@@ -113,7 +113,7 @@ TEST(TrainConfigIo, ShippedConfigsCarryTheThesisParameters) {
 
 TEST(TrainConfigIo, BadValuesNameTheirKey) {
   auto fails_on = [](const std::string& yaml, const std::string& key) {
-    ConfigReader r = ConfigReader::FromString(yaml, "c.yaml");
+    config::ConfigReader r = config::ConfigReader::FromString(yaml, "c.yaml");
     try {
       ReadTrainConfig(r);
       ADD_FAILURE() << "accepted: " << yaml;
@@ -160,8 +160,9 @@ namespace evoball::io {
 namespace {
 
 TEST(ShippedSensors, TheTrainedSensorsHomingConfigUsesTheirTables) {
-  ConfigReader root = ConfigReader::FromFile("configs/ball_homing_trained_sensors.yaml");
-  ConfigReader section = root.Child("sensor_tables");
+  config::ConfigReader root =
+      config::ConfigReader::FromFile("configs/ball_homing_trained_sensors.yaml");
+  config::ConfigReader section = root.Child("sensor_tables");
   const SensorTablePaths paths = ReadSensorTablePaths(section);
   EXPECT_EQ(paths.ball_detector, "data/sensors/trained/ball_detector_table.yaml");
   EXPECT_EQ(paths.goal_detector, "data/sensors/trained/goal_detector_table.yaml");

@@ -8,7 +8,7 @@
 
 #include "core/error.h"
 #include "core/rng.h"
-#include "test_dir.h"
+#include "support/test_dir.h"
 #include "world/params.h"
 #include "world/visibility.h"
 
@@ -177,11 +177,11 @@ TEST(SensorTablesTest, BadTablesNameFileLineAndKey) {
 }
 
 TEST(SensorTablesTest, PathsSection) {
-  ConfigReader r = ConfigReader::FromString("ball_detector: a.yaml\n", "c.yaml");
+  config::ConfigReader r = config::ConfigReader::FromString("ball_detector: a.yaml\n", "c.yaml");
   const SensorTablePaths p = ReadSensorTablePaths(r);
   EXPECT_EQ(p.ball_detector, "a.yaml");
   EXPECT_EQ(p.goal_detector, SensorTablePaths{}.goal_detector);
-  ConfigReader bad = ConfigReader::FromString("ball_detektor: a.yaml\n", "c.yaml");
+  config::ConfigReader bad = config::ConfigReader::FromString("ball_detektor: a.yaml\n", "c.yaml");
   const InputError e = ErrorOf([&] { ReadSensorTablePaths(bad); });
   EXPECT_EQ(e.key(), "ball_detektor");
   EXPECT_EQ(e.line(), 1);

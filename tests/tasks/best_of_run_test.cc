@@ -5,23 +5,24 @@
 #include <memory>
 #include <string>
 
+#include "app/backend_setup.h"
+#include "config/config_reader.h"
+#include "config/run_config.h"
+#include "config/task_config.h"
 #include "gp/evolution.h"
-#include "io/config_reader.h"
-#include "io/run_config.h"
-#include "io/task_config.h"
 #include "tasks/robot_experiment.h"
 
 namespace evoball::tasks {
 namespace {
 
 std::unique_ptr<RobotExperiment> SmallHoming(int candidates) {
-  io::ConfigReader root =
-      io::ConfigReader::FromFile(std::string(EVOBALL_SOURCE_DIR) + "/configs/ball_homing.yaml");
+  config::ConfigReader root =
+      config::ConfigReader::FromFile(std::string(EVOBALL_SOURCE_DIR) + "/configs/ball_homing.yaml");
   root.ApplyOverride("gp.generations=6");
   root.ApplyOverride("trials.select_candidates=" + std::to_string(candidates));
   root.ApplyOverride("trials.select_repeats=4");
-  auto exp = io::MakeRobotExperimentWith(root, "lut");
-  io::ReadRunConfig(root);
+  auto exp = app::MakeRobotExperimentWith(root, "lut");
+  config::ReadRunConfig(root);
   root.Finish();
   return exp;
 }

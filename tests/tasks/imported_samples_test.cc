@@ -6,12 +6,13 @@
 #include <filesystem>
 #include <string>
 
+#include "app/backend_setup.h"
+#include "config/config_reader.h"
+#include "config/run_config.h"
+#include "config/task_config.h"
 #include "gp/evolution.h"
-#include "io/config_reader.h"
 #include "io/files.h"
-#include "io/run_config.h"
 #include "io/tables.h"
-#include "io/task_config.h"
 #include "tasks/robot_experiment.h"
 #include "tasks/trial.h"
 
@@ -36,13 +37,13 @@ TEST(ImportedSamplesTest, HomingEvolvesOnTheMeasuredSamples) {
     io::WriteFileAtomic(out, io::FormatIrObjectTable(t, object, path));
   }
   // the shipped homing config on those tables, at a small GP size
-  io::ConfigReader root =
-      io::ConfigReader::FromFile(std::string(EVOBALL_SOURCE_DIR) + "/configs/ball_homing.yaml");
+  config::ConfigReader root =
+      config::ConfigReader::FromFile(std::string(EVOBALL_SOURCE_DIR) + "/configs/ball_homing.yaml");
   root.ApplyOverride("tables.ir_wall=" + wall);
   root.ApplyOverride("tables.ir_ball=" + ball);
   root.ApplyOverride("gp.generations=25");
-  auto exp = io::MakeRobotExperimentWith(root, "lut");
-  io::ReadRunConfig(root);
+  auto exp = app::MakeRobotExperimentWith(root, "lut");
+  config::ReadRunConfig(root);
   root.Finish();
   gp::Evolution evo(exp->gp_params(), exp->primitives(), exp->MakeFitness(1), nullptr, 3);
   evo.Initialise();

@@ -8,9 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "io/config_reader.h"
-#include "io/run_config.h"
-#include "io/task_config.h"
+#include "app/backend_setup.h"
+#include "config/config_reader.h"
+#include "config/run_config.h"
+#include "config/task_config.h"
+#include "io/primitive_file.h"
 #include "tasks/robot_experiment.h"
 #include "tasks/trial.h"
 
@@ -25,10 +27,10 @@ struct Evaluated {
 
 Evaluated EvaluateShipped(const std::string& config, const std::string& primitive, int repeats) {
   const std::string root_dir = std::string(EVOBALL_SOURCE_DIR) + "/configs/";
-  io::ConfigReader root = io::ConfigReader::FromFile(root_dir + config);
+  config::ConfigReader root = config::ConfigReader::FromFile(root_dir + config);
   root.ApplyOverride("trials.repeats=" + std::to_string(repeats));
-  auto exp = io::MakeRobotExperimentWith(root, "lut");
-  io::ReadRunConfig(root);
+  auto exp = app::MakeRobotExperimentWith(root, "lut");
+  config::ReadRunConfig(root);
   root.Finish();
   const Primitive prim = io::LoadPrimitiveFile(root_dir + primitive, std::nullopt, kMotorTrees);
   std::vector<TrialRecord> records;

@@ -1,0 +1,198 @@
+// The composition root of a robot experiment: a config's backend, world, camera, sensors and
+// tables become a shared model and a backend factory; the task part becomes an experiment.
+
+#include "app/backend_setup.h"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <memory>
+
+#include "config/bullet_config.h"
+#include "config/gp_config.h"
+#include "config/lut_config.h"
+#include "config/project_path.h"
+#include "config/render_config.h"
+#include "config/sensor_source_config.h"
+#include "config/task_config.h"
+#include "config/world_config.h"
+#include "core/error.h"
+#include "io/files.h"
+#include "io/primitive_file.h"
+#include "io/sensor_file.h"
+#include "io/sensor_tables.h"
+#include "io/tables.h"
+#include "io/trajectory.h"
+#include "sim/bullet/factory.h"
+#include "sim/lut/factory.h"
+#include "vision/live_sensors.h"
+#include "world/sensor_characterisation.h"
+
+namespace evoball::app {
+
+using config::ConfigReader;
+namespace {
+
+// A sensor named at `key`: "" = none; a missing file is an error at the key.
+std::shared_ptr<const vision::Sensor> LoadNamedSensor(const ConfigReader& section, const char* key,
+                                                      const std::string& name) {
+  if (name.empty()) return nullptr;
+  std::string path;
+  try {
+    path = io::ResolveSensorPath(name);
+  } catch (const InputError& e) {
+    section.Fail(key, fmt::format("'{}': {}", name, e.message()));
+  }
+  return std::make_shared<const vision::Sensor>(io::LoadSensor(path));
+}
+
+std::string ResolveAppearance(const ConfigReader& section, const std::string& path) {
+  const std::string resolved = config::ResolveProjectPath(path);
+  if (io::FileExists(resolved)) return resolved;
+  section.Fail("appearance", fmt::format("no appearance file '{}'", path));
+}
+
+}  // namespace
+
+std::shared_ptr<const world::RobotModel> MakeRobotModel(const world::WorldParams& world,
+                                                        const config::TablePaths& paths,
+                                                        world::VirtualSensorFactory sensors) {
+  auto model = std::make_shared<world::RobotModel>();
+  model->params = world;
+  model->ir = std::make_shared<const world::IrTables>(io::ReadIrTables(paths));
+  model->odometry = std::make_shared<const world::OdometryTable>(
+      io::ReadOdometryTable(config::ResolveProjectPath(paths.odometry)));
+  model->sensors = std::move(sensors);
+  return model;
+}
+
+world::VirtualSensorFactory MakeLiveSensorFactoryFromConfig(
+    const config::SensorSourceConfig& config, const render::CameraParams& camera,
+    const world::WorldParams& world, const ConfigReader& section) {
+  auto set = std::make_shared<vision::LiveSensorSet>();
+  set->ball_detector = LoadNamedSensor(section, "ball_detector", config.ball_detector);
+  set->goal_detector = LoadNamedSensor(section, "goal_detector", config.goal_detector);
+  set->ball_position = LoadNamedSensor(section, "ball_position", config.ball_position);
+  const render::SceneAppearance appearance =
+      config::LoadAppearance(ResolveAppearance(section, config.appearance));
+  vision::LiveOptions options;
+  options.motion_blur = camera.motion_blur;
+  options.light_level = config.light_level;
+  try {
+    return vision::MakeLiveSensorFactory(set, camera, world, appearance, options);
+  } catch (const InputError& e) {
+    // the kind/pixel checks name the sensor key but no file: point at this section's line.
+    if (!e.file().empty()) throw;
+    section.Fail(e.key(), e.message());
+  }
+}
+
+BackendSetup ReadBackendSetup(ConfigReader& root, const std::string& backend_override) {
+  BackendSetup setup;
+  root.Read("backend", &setup.name);
+  if (!backend_override.empty()) setup.name = backend_override;
+  if (setup.name != "lut" && setup.name != "bullet")
+    root.Fail("backend", fmt::format("unknown backend '{}' (known: lut, bullet)", setup.name));
+  {
+    ConfigReader w = root.Child("world");
+    setup.world = ReadWorldParams(w);
+  }
+  // the camera's optics (into world.robot) and sensor; rendered only with `sensors: live`.
+  render::CameraParams camera;
+  {
+    ConfigReader c = root.Child("camera");
+    ReadCameraConfig(c, &camera, &setup.world.robot);
+  }
+  ConfigReader sensors_section = root.Child("sensors");
+  const config::SensorSourceConfig sensors = ReadSensorSourceConfig(sensors_section);
+  config::TablePaths tables;
+  if (root.Has("tables")) {
+    ConfigReader t = root.Child("tables");
+    tables = ReadTablePaths(t);
+  }
+  io::SensorTablePaths sensor_paths;
+  if (root.Has("sensor_tables")) {
+    ConfigReader t = root.Child("sensor_tables");
+    sensor_paths = io::ReadSensorTablePaths(t);
+  }
+  ConfigReader lut_section = root.Child("lut");
+  const sim::LutParams lut = ReadLutParams(lut_section);
+  ConfigReader bullet_section = root.Child("bullet");
+  const sim::BulletParams bullet = ReadBulletParams(bullet_section);
+  setup.model = MakeRobotModel(
+      setup.world, tables,
+      sensors.live()
+          ? MakeLiveSensorFactoryFromConfig(sensors, camera, setup.world, sensors_section)
+          : world::MakeCharacterisedSensorFactory(io::LoadSensorCharacterisation(sensor_paths)));
+  auto model = setup.model;
+  if (setup.name == "lut")
+    setup.factory = [lut, model] { return sim::MakeLutBackend(lut, model); };
+  else
+    setup.factory = [bullet, model] { return sim::MakeBulletBackend(bullet, model); };
+  // fail now, at load time, rather than in a worker.
+  setup.factory();
+  return setup;
+}
+
+tasks::RobotTaskConfig ReadRobotTaskConfig(ConfigReader& root, const tasks::RobotTaskKind& kind,
+                                           BackendSetup* backend,
+                                           const std::string& backend_override) {
+  tasks::RobotTaskConfig config;
+  config.kind = kind;
+  *backend = ReadBackendSetup(root, backend_override);
+  config.world = backend->world;
+  config.backend = backend->name;
+  tasks::FitnessParams fitness;
+  fitness.task = kind.task;
+  fitness.steps = kind.task == tasks::Task::kPushToGoal ? 500 : 200;
+  {
+    ConfigReader f = root.Child("fitness");
+    fitness = ReadFitnessParams(f, fitness);
+  }
+  {
+    if (!root.Has("trials")) root.Fail("trials", "is required");
+    ConfigReader t = root.Child("trials", true);
+    config.task.trials = ReadTrialSpec(t, config.world, &fitness.steps);
+  }
+  config.task.fitness = fitness;
+  if (kind.hierarchical) {
+    std::vector<std::string> children;
+    root.Read("children", &children);
+    root.Require(children.size() >= 2, "children",
+                 "a hierarchical experiment needs at least two primitive files");
+    const std::filesystem::path dir = std::filesystem::path(root.file()).parent_path();
+    for (const std::string& c : children) {
+      std::filesystem::path p(c);
+      if (p.is_relative()) p = dir / p;
+      tasks::Primitive prim = io::LoadPrimitiveFile(p.string(), std::nullopt, tasks::kMotorTrees);
+      root.Require(prim.module != tasks::Module::kPushToGoal && prim.module != tasks::Module::kRoot,
+                   "children", fmt::format("{}: an arbitrator cannot be a child here", c));
+      config.children.push_back(std::move(prim));
+    }
+  } else {
+    root.Require(
+        !root.Has("children"), "children",
+        fmt::format("only hierarchical tasks take children ('{}' evolves a primitive)", kind.name));
+  }
+  ConfigReader gp_section = root.Child("gp");
+  config.gp = ReadGpParams(gp_section);
+  return config;
+}
+
+std::unique_ptr<tasks::RobotExperiment> MakeRobotExperimentWith(
+    ConfigReader& root, const std::string& backend_override) {
+  std::string task;
+  root.ReadRequired("task", &task);
+  const tasks::RobotTaskKind* kind = tasks::FindRobotTaskKind(task);
+  if (!kind) root.Fail("task", fmt::format("'{}' is not a robot task", task));
+  BackendSetup backend;
+  tasks::RobotTaskConfig config = ReadRobotTaskConfig(root, *kind, &backend, backend_override);
+  return std::make_unique<tasks::RobotExperiment>(std::move(config), backend.factory,
+                                                  &io::BestTrajectoryFiles);
+}
+
+std::unique_ptr<tasks::Experiment> MakeRobotExperiment(ConfigReader& root) {
+  return MakeRobotExperimentWith(root, "");
+}
+
+}  // namespace evoball::app

@@ -1,0 +1,63 @@
+#pragma once
+/// @file The composition root of a robot experiment (docs/architecture.md): reads `backend:`
+/// (lut|bullet), `world:`, `camera:`, `sensors:`, `tables:`, `sensor_tables:`, `lut:` and
+/// `bullet:`, loads the tables and sensors they name, builds the shared read-only model and a
+/// backend factory, and reads the task part of the config into a RobotExperiment. Errors name
+/// file, line and key.
+
+#include <memory>
+#include <string>
+
+#include "config/config_reader.h"
+#include "config/lut_config.h"
+#include "config/sensor_source_config.h"
+#include "render/line_camera.h"
+#include "tasks/experiment.h"
+#include "tasks/robot_experiment.h"
+#include "world/model.h"
+#include "world/params.h"
+
+namespace evoball::app {
+
+/// Loads the four tables and builds the shared read-only model with the given geometry and
+/// virtual-sensor factory (may be empty: readings stay 0). Table errors name file and line.
+std::shared_ptr<const world::RobotModel> MakeRobotModel(const world::WorldParams& world,
+                                                        const config::TablePaths& paths,
+                                                        world::VirtualSensorFactory sensors);
+
+/// The live virtual-sensor factory of a `sensors: {source: live}` config: loads the trained
+/// sensors and the appearance, checks them against the camera (kind, pixel count) and returns
+/// a factory making one rendered camera plus sensors per backend. camera.motion_blur also
+/// decides whether the frame is integrated over the substeps (false: a still at the step's end).
+/// Errors are InputError at the section's key (section is the `sensors:` reader).
+world::VirtualSensorFactory MakeLiveSensorFactoryFromConfig(
+    const config::SensorSourceConfig& config, const render::CameraParams& camera,
+    const world::WorldParams& world, const config::ConfigReader& section);
+
+/// The backend part of a config: world geometry, the shared model and a backend factory.
+struct BackendSetup {
+  std::string name = "lut";                        ///< `backend:` value
+  world::WorldParams world;                        ///< geometry the backend uses
+  std::shared_ptr<const world::RobotModel> model;  ///< the shared read-only model
+  tasks::BackendFactory factory;                   ///< one backend per call
+};
+
+/// Reads `backend:` (lut|bullet; backend_override wins when not empty), `world:`, `camera:`,
+/// `sensors:` (tables or live rendered sensors, io/sensor_source_config.h), `lut:` and
+/// `bullet:` and builds the factory.
+BackendSetup ReadBackendSetup(config::ConfigReader& root, const std::string& backend_override = "");
+
+/// Reads a whole robot-task config (task part, `gp:`, backend); the caller calls
+/// root.Finish() afterwards. backend_override as in ReadBackendSetup.
+tasks::RobotTaskConfig ReadRobotTaskConfig(config::ConfigReader& root,
+                                           const tasks::RobotTaskKind& kind, BackendSetup* backend,
+                                           const std::string& backend_override = "");
+
+/// The experiment maker for the io/experiment_factory.cc table: reads `task:` to pick the kind.
+std::unique_ptr<tasks::Experiment> MakeRobotExperiment(config::ConfigReader& root);
+
+/// Like MakeRobotExperiment, with a backend override (`evoball eval --backend`).
+std::unique_ptr<tasks::RobotExperiment> MakeRobotExperimentWith(
+    config::ConfigReader& root, const std::string& backend_override);
+
+}  // namespace evoball::app

@@ -1,0 +1,17 @@
+#pragma once
+/// @file Primitive files (docs/formats.md): an evolved controller with its module and trees, the
+/// children of a hierarchical experiment.
+
+#include <optional>
+#include <string>
+
+#include "tasks/hierarchy.h"
+
+namespace evoball::io {
+
+/// Reads and checks a primitive file (tasks::ParsePrimitive); errors name the file and line.
+tasks::Primitive LoadPrimitiveFile(const std::string& path,
+                                   std::optional<tasks::Module> expected_module,
+                                   int expected_trees = 0);
+
+}  // namespace evoball::io

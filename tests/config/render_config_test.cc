@@ -1,0 +1,148 @@
+// The camera config section and the appearance file.
+
+#include "config/render_config.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "core/error.h"
+#include "io/image_io.h"
+
+namespace evoball::config {
+namespace {
+
+InputError CameraError(const std::string& yaml) {
+  ConfigReader root = ConfigReader::FromString(yaml, "cam.yaml");
+  ConfigReader camera = root.Child("camera");
+  render::CameraParams p;
+  world::RobotParams robot;
+  try {
+    ReadCameraConfig(camera, &p, &robot);
+  } catch (const InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no error for:\n" << yaml;
+  return InputError("none");
+}
+
+TEST(RenderConfig, ReadsEveryKey) {
+  ConfigReader root = ConfigReader::FromString(R"(camera:
+  height_m: 0.07
+  forward_m: 0.012
+  fov_deg: 40
+  pixels: 64
+  vertical_spread_deg: 3
+  output_pixels: 32
+  oversample: 2
+  rows: 6
+  fill_factor: 0.9
+  grey_weights: [0.3, 0.3, 0.4]
+  gain: 2.5
+  gl: egl
+  iris: {enabled: false, reference_integration_s: 0.04, min_integration_s: 0.002,
+         max_integration_s: 0.1, scene_weight: 0.25, scene_reference: 0.1}
+  noise: {prnu_sd: 0.01, temporal_sd: 2, seed: 9}
+  blur: {enabled: false, max_subframes: 16, max_subframe_motion_px: 2, parallax_distance_m: 0.2}
+)",
+                                               "cam.yaml");
+  ConfigReader camera = root.Child("camera");
+  render::CameraParams p;
+  world::RobotParams robot;
+  ReadCameraConfig(camera, &p, &robot);
+  EXPECT_EQ(robot.camera_height_m, 0.07);
+  EXPECT_EQ(robot.camera_forward_m, 0.012);
+  EXPECT_EQ(robot.camera_fov_deg, 40.0);
+  EXPECT_EQ(robot.camera_vertical_spread_deg, 3.0);
+  EXPECT_EQ(p.output_pixels, 32);
+  EXPECT_EQ(p.oversample, 2);
+  EXPECT_EQ(p.rows, 6);
+  EXPECT_EQ(p.fill_factor, 0.9);
+  EXPECT_EQ(p.grey_weights[2], 0.4);
+  EXPECT_EQ(p.gain, 2.5);
+  EXPECT_EQ(p.gl, render::GlBackend::kEgl);
+  EXPECT_FALSE(p.iris);
+  EXPECT_EQ(p.reference_integration_s, 0.04);
+  EXPECT_EQ(p.min_integration_s, 0.002);
+  EXPECT_EQ(p.max_integration_s, 0.1);
+  EXPECT_EQ(p.iris_scene_weight, 0.25);
+  EXPECT_EQ(p.iris_scene_reference, 0.1);
+  EXPECT_EQ(p.prnu_sd, 0.01);
+  EXPECT_EQ(p.noise_sd, 2.0);
+  EXPECT_EQ(p.seed, 9u);
+  EXPECT_FALSE(p.motion_blur);
+  EXPECT_EQ(p.max_subframes, 16);
+  EXPECT_EQ(p.max_subframe_motion_px, 2.0);
+  EXPECT_EQ(p.parallax_distance_m, 0.2);
+}
+
+TEST(RenderConfig, OutOfRangeNamesKeyAndLine) {
+  InputError e = CameraError("camera:\n  pixels: 64\n  fov_deg: 200\n");
+  EXPECT_EQ(e.key(), "camera.fov_deg");
+  EXPECT_EQ(e.line(), 3);
+  EXPECT_EQ(e.file(), "cam.yaml");
+  e = CameraError("camera:\n  pixels: 6\n");
+  EXPECT_EQ(e.key(), "camera.pixels");
+  EXPECT_EQ(e.line(), 2);
+  e = CameraError("camera:\n  output_pixels: 20\n");
+  EXPECT_EQ(e.key(), "camera.output_pixels");
+  e = CameraError("camera:\n  iris:\n    min_integration_s: 0.5\n    max_integration_s: 0.1\n");
+  EXPECT_EQ(e.key(), "camera.iris.max_integration_s");
+  EXPECT_EQ(e.line(), 4);
+  e = CameraError("camera:\n  blur:\n    max_subframes: 0\n");
+  EXPECT_EQ(e.key(), "camera.blur.max_subframes");
+  e = CameraError("camera:\n  fov_deg: 36\n  gl: opengl\n");
+  EXPECT_EQ(e.key(), "camera.gl");
+  EXPECT_EQ(e.line(), 3);
+}
+
+TEST(RenderConfig, UnknownKeysAreErrors) {
+  InputError e = CameraError("camera:\n  fov_degs: 36\n");
+  EXPECT_EQ(e.key(), "camera.fov_degs");
+  e = CameraError("camera:\n  iris:\n    enable: false\n");
+  EXPECT_EQ(e.key(), "camera.iris.enable");
+}
+
+TEST(RenderConfig, ShippedAppearanceLoadsWithTheThesisOrderings) {
+  const std::string path = std::string(EVOBALL_SOURCE_DIR) + "/" + kDefaultAppearancePath;
+  const render::SceneAppearance a = LoadAppearance(path);
+  render::CameraParams c;
+  auto grey = [&](const render::Rgb& x) {
+    return c.grey_weights[0] * x.r + c.grey_weights[1] * x.g + c.grey_weights[2] * x.b;
+  };
+  // section 4.3: black darker than the walls, blue lighter; the ball the brightest.
+  EXPECT_LT(grey(a.goal_black), grey(a.wall));
+  EXPECT_GT(grey(a.goal_blue), grey(a.wall));
+  EXPECT_GT(grey(a.ball), grey(a.goal_blue));
+}
+
+TEST(RenderConfig, AppearanceRejectsBadReflectance) {
+  ConfigReader r = ConfigReader::FromString("wall: [0.1, 1.5, 0.1]\n", "app.yaml");
+  try {
+    ReadAppearance(r);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "wall");
+    EXPECT_EQ(e.line(), 1);
+  }
+  ConfigReader r2 = ConfigReader::FromString("ball: [0.1, 0.5]\n", "app.yaml");
+  EXPECT_THROW(ReadAppearance(r2), InputError);
+}
+
+TEST(ImageIo, CsvAndPngOfAStrip) {
+  const std::uint8_t px[4] = {0, 10, 200, 255};
+  EXPECT_EQ(io::StripCsv(px), "pixel,value\n0,0\n1,10\n2,200\n3,255\n");
+  const std::string png = io::EncodeStripPng(px, 3, 2);
+  ASSERT_GT(png.size(), 8u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  EXPECT_EQ(io::CsvPathFor("out/strip.png"), "out/strip.csv");
+  EXPECT_EQ(io::CsvPathFor("strip"), "strip.csv");
+}
+
+TEST(ImageIo, UnwritableOutputIsAnInputError) {
+  const std::uint8_t px[2] = {1, 2};
+  EXPECT_THROW(io::WriteStrip("/nonexistent-dir/x/strip.png", px, 2, 2), InputError);
+}
+
+}  // namespace
+}  // namespace evoball::config

@@ -1,0 +1,5 @@
+file(GLOB report_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+evoball_test(report_test SOURCES ${report_tests}
+             LIBS evoball_report evoball_app evoball_io evoball_config evoball_tasks evoball_vision
+                  evoball_render evoball_sim_bullet evoball_sim_lut evoball_world evoball_gp
+                  evoball_core)
