@@ -37,6 +37,8 @@ add_subdirectory(src/vision)
 add_subdirectory(src/tasks)
 add_subdirectory(src/io)
 add_subdirectory(src/dist)
+# benchmark and test scaffolding (not a product layer); the cli's `evoball bench` links it.
+add_subdirectory(bench/support)
 add_subdirectory(src/cli)
 
 if(EVOBALL_BUILD_TESTS)

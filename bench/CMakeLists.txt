@@ -9,7 +9,8 @@ endfunction()
 
 file(GLOB bench_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${bench_dirs})
-  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+  # bench/support is added by the top-level CMakeLists.txt (the cli links it).
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt AND NOT dir MATCHES "/support$")
     add_subdirectory(${dir})
   endif()
 endforeach()

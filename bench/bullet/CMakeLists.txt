@@ -1,1 +1,1 @@
-evoball_bench(bullet_bench SOURCES bullet_bench.cc LIBS evoball_sim_bullet evoball_world evoball_core)
+evoball_bench(bullet_bench SOURCES bullet_bench.cc LIBS evoball_bench_support evoball_sim_bullet evoball_world evoball_core)

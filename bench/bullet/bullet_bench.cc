@@ -6,12 +6,17 @@
 
 #include <memory>
 
+#include "bench/support/bullet_robustness.h"
+#include "bench/support/synthetic_model.h"
 #include "sim/bullet/bullet_backend.h"
-#include "sim/bullet/robustness.h"
-#include "sim/bullet/synthetic_model.h"
 
 namespace evoball::sim {
 namespace {
+
+using bench::MakeSyntheticModel;
+using bench::RobustnessOptions;
+using bench::RobustnessReport;
+using bench::RunRobustness;
 
 // Free driving: the robot circles in open space, the ball rests far away (only its floor
 // contact is active).

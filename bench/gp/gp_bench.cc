@@ -4,14 +4,20 @@
 
 #include <benchmark/benchmark.h>
 
+#include "bench/support/gp_workloads.h"
 #include "core/rng.h"
 #include "gp/languages.h"
 #include "gp/operators.h"
 #include "gp/params.h"
-#include "gp/workloads.h"
 
 namespace evoball::gp {
 namespace {
+
+using bench::ClassifierWorkload;
+using bench::ControllerWorkload;
+using bench::IndividualOfSize;
+using bench::MakeClassifierWorkload;
+using bench::MakeControllerWorkload;
 
 void BM_ControllerEvaluation(benchmark::State& state) {
   const ControllerWorkload w = MakeControllerWorkload();

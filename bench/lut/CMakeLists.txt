@@ -1,3 +1,3 @@
 # lut backend speed: control steps per second, one core (docs/lut.md, "Speed").
 evoball_bench(bench_lut SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/bench_lut.cc
-              LIBS evoball_io evoball_sim_lut evoball_world evoball_core)
+              LIBS evoball_bench_support evoball_io evoball_sim_lut evoball_world evoball_core)

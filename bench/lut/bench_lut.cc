@@ -7,11 +7,11 @@
 
 #include <memory>
 
+#include "bench/support/plain_scene.h"
 #include "io/lut_config.h"
 #include "io/sensor_tables.h"
 #include "sim/lut/calibration.h"
 #include "sim/lut/factory.h"
-#include "sim/lut/scene_bench.h"
 #include "world/ir_model.h"
 #include "world/odometry_model.h"
 #include "world/sensor_characterisation.h"
@@ -38,7 +38,7 @@ void BM_LutPlainScene(benchmark::State& state) {
   auto backend = sim::MakeLutBackend(sim::LutParams{}, PlainModel());
   const std::int64_t chunk = 10000;
   std::uint64_t seed = 1;
-  for (auto _ : state) benchmark::DoNotOptimize(sim::RunScene(*backend, chunk, seed++));
+  for (auto _ : state) benchmark::DoNotOptimize(bench::RunScene(*backend, chunk, seed++));
   state.SetItemsProcessed(state.iterations() * chunk);
 }
 BENCHMARK(BM_LutPlainScene)->Unit(benchmark::kMillisecond);
@@ -47,7 +47,7 @@ void BM_LutAllSensors(benchmark::State& state) {
   auto backend = sim::MakeLutBackend(sim::LutParams{}, SensorModel());
   const std::int64_t chunk = 10000;
   std::uint64_t seed = 1;
-  for (auto _ : state) benchmark::DoNotOptimize(sim::RunScene(*backend, chunk, seed++));
+  for (auto _ : state) benchmark::DoNotOptimize(bench::RunScene(*backend, chunk, seed++));
   state.SetItemsProcessed(state.iterations() * chunk);
 }
 BENCHMARK(BM_LutAllSensors)->Unit(benchmark::kMillisecond);

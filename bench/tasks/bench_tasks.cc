@@ -11,6 +11,7 @@
 #include <memory>
 #include <string>
 
+#include "bench/support/plain_scene.h"
 #include "core/rng.h"
 #include "gp/evolution.h"
 #include "gp/operators.h"
@@ -20,7 +21,6 @@
 #include "io/task_config.h"
 #include "sim/lut/factory.h"
 #include "tasks/controller.h"
-#include "tasks/reactive_controller.h"
 #include "tasks/robot_experiment.h"
 
 namespace evoball {
@@ -73,7 +73,7 @@ BENCHMARK(BM_GpControllerAllSensors)->Arg(8)->Arg(5)->Unit(benchmark::kMilliseco
 void BM_PlainSceneReactive(benchmark::State& state) {
   auto model = io::MakeRobotModel(world::WorldParams{}, io::TablePaths{}, {});
   auto backend = sim::MakeLutBackend(sim::LutParams{}, model);
-  tasks::ReactiveController controller;
+  bench::ReactiveController controller;
   world::TrialStart start;
   start.robot = {0.2, 0.2, 0.3};
   start.ball = {0.4, 0.35};

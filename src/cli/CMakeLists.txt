@@ -9,6 +9,6 @@ file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cc
 add_executable(evoball main.cc ${cli_sources} ${build_info})
 add_dependencies(evoball evoball_build_info)
 evoball_target_options(evoball)
-target_link_libraries(evoball PRIVATE evoball_dist evoball_io evoball_tasks evoball_vision evoball_render
+target_link_libraries(evoball PRIVATE evoball_bench_support evoball_dist evoball_io evoball_tasks evoball_vision evoball_render
                       evoball_sim_bullet evoball_sim_lut evoball_world evoball_gp evoball_core
                       CLI11::CLI11 fmt::fmt spdlog::spdlog nlohmann_json::nlohmann_json)

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "bench/support/bullet_robustness.h"
+#include "bench/support/synthetic_model.h"
 #include "cli/command.h"
 #include "core/error.h"
 #include "io/bullet_config.h"
@@ -18,8 +20,6 @@
 #include "io/files.h"
 #include "io/lut_config.h"
 #include "sim/bullet/factory.h"
-#include "sim/bullet/robustness.h"
-#include "sim/bullet/synthetic_model.h"
 #include "world/model.h"
 
 namespace evoball::cli {
@@ -71,9 +71,9 @@ std::shared_ptr<const world::RobotModel> LoadModel(const BenchBulletOptions& o,
              paths.odometry + ")";
     return io::MakeRobotModel(world::WorldParams{}, paths, {});
   }
-  *which = "synthetic (sim/bullet/synthetic_model.h; the measured tables are not installed)";
-  if (o.tables == "synthetic") *which = "synthetic (sim/bullet/synthetic_model.h)";
-  return sim::MakeSyntheticModel();
+  *which = "synthetic (bench/support/synthetic_model.h; the measured tables are not installed)";
+  if (o.tables == "synthetic") *which = "synthetic (bench/support/synthetic_model.h)";
+  return bench::MakeSyntheticModel();
 }
 
 // Control steps per CPU second of one scenario run for n steps.
@@ -97,13 +97,13 @@ void Run(const BenchBulletOptions& o, int* exit_status) {
   const auto model = LoadModel(o, &which);
   fmt::print("bullet robustness: {} trials x {} steps, seed {}, {} thread(s), tables {}\n",
              o.trials, o.steps, o.seed, o.threads, which);
-  sim::RobustnessOptions ro;
+  bench::RobustnessOptions ro;
   ro.trials = o.trials;
   ro.steps = o.steps;
   ro.seed = o.seed;
   ro.threads = o.threads;
   const double c0 = CpuSeconds(), w0 = WallSeconds();
-  const sim::RobustnessReport r = sim::RunRobustness(params, model, ro);
+  const bench::RobustnessReport r = bench::RunRobustness(params, model, ro);
   const double cpu = CpuSeconds() - c0, wall = WallSeconds() - w0;
   fmt::print("  control steps      {} ({} physics substeps)\n", r.steps, r.substeps);
   fmt::print("  numeric errors     {}\n", r.numeric_errors);

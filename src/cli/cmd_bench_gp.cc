@@ -11,9 +11,9 @@
 #include <memory>
 #include <vector>
 
+#include "bench/support/gp_workloads.h"
 #include "cli/command.h"
 #include "gp/languages.h"
-#include "gp/workloads.h"
 
 namespace evoball::cli {
 namespace {
@@ -68,7 +68,7 @@ Rate Measure(const BenchGpOptions& o, F work) {
 }
 
 int RunBenchGp(const BenchGpOptions& o) {
-  const gp::ControllerWorkload cw = gp::MakeControllerWorkload();
+  const bench::ControllerWorkload cw = bench::MakeControllerWorkload();
   std::vector<double> sensors = cw.sensors;
   volatile std::uint32_t sink = 0;
   const Rate controller = Measure(o, [&] {
@@ -80,7 +80,7 @@ int RunBenchGp(const BenchGpOptions& o) {
     sink = sink + acc;
     return 100000.0;
   });
-  const gp::ClassifierWorkload kw = gp::MakeClassifierWorkload(20, o.images);
+  const bench::ClassifierWorkload kw = bench::MakeClassifierWorkload(20, o.images);
   gp::ClassifierWorkspace ws;
   std::vector<float> out(kw.batch.count);
   const Rate classifier = Measure(o, [&] {

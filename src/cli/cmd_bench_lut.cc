@@ -10,12 +10,12 @@
 #include <memory>
 #include <vector>
 
+#include "bench/support/plain_scene.h"
 #include "cli/command.h"
 #include "core/error.h"
 #include "io/lut_config.h"
 #include "io/sensor_tables.h"
 #include "sim/lut/factory.h"
-#include "sim/lut/scene_bench.h"
 #include "world/sensor_characterisation.h"
 
 namespace evoball::cli {
@@ -29,10 +29,10 @@ struct BenchOptions {
 double MedianStepsPerSecond(world::Backend& backend, const BenchOptions& o) {
   std::vector<double> rates;
   double sink = 0.0;
-  sim::RunScene(backend, 10000, 99);  // warm-up
+  bench::RunScene(backend, 10000, 99);  // warm-up
   for (int r = 0; r < o.repetitions; ++r) {
     const auto t0 = std::chrono::steady_clock::now();
-    sink += sim::RunScene(backend, o.steps, 1 + 1000 * static_cast<std::uint64_t>(r));
+    sink += bench::RunScene(backend, o.steps, 1 + 1000 * static_cast<std::uint64_t>(r));
     const std::chrono::duration<double> dt = std::chrono::steady_clock::now() - t0;
     rates.push_back(static_cast<double>(o.steps) / dt.count());
   }

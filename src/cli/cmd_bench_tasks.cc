@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/support/plain_scene.h"
 #include "cli/command.h"
 #include "core/rng.h"
 #include "gp/evolution.h"
@@ -22,7 +23,6 @@
 #include "io/task_config.h"
 #include "sim/lut/factory.h"
 #include "tasks/controller.h"
-#include "tasks/reactive_controller.h"
 #include "tasks/robot_experiment.h"
 
 namespace evoball::cli {
@@ -100,7 +100,7 @@ int RunBenchTasks(const BenchTasksOptions& o) {
   // the plain scene: IR only, no virtual sensors, a reactive controller.
   auto plain_model = io::MakeRobotModel(setup.world, io::TablePaths{}, {});
   auto plain = sim::MakeLutBackend(sim::LutParams{}, plain_model);
-  tasks::ReactiveController reactive;
+  bench::ReactiveController reactive;
   world::TrialStart open = start;
   open.robot = {0.2, 0.2, 0.3};
   std::vector<double> plain_rates;

@@ -10,7 +10,6 @@
 
 #include "core/rng.h"
 #include "sim/bullet/bullet_backend.h"
-#include "sim/bullet/robustness.h"
 #include "test_model.h"
 
 namespace {

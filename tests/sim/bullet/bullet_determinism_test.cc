@@ -9,15 +9,20 @@
 #include <thread>
 #include <vector>
 
+#include "bench/support/bullet_robustness.h"
 #include "core/hash.h"
 #include "core/rng.h"
 #include "sim/bullet/bullet_backend.h"
 #include "sim/bullet/factory.h"
-#include "sim/bullet/robustness.h"
 #include "test_model.h"
 
 namespace evoball::sim {
 namespace {
+
+using bench::RandomNearStart;
+using bench::RobustnessOptions;
+using bench::RobustnessReport;
+using bench::RunRobustness;
 
 // Hash of a whole trial: every substep pose and every observation field, bit for bit.
 std::uint64_t TrialHash(world::Backend& b, std::uint64_t seed, int steps,

@@ -1,13 +1,13 @@
 // Synthetic tables for tests and benchmarks (see synthetic_model.h).
 
-#include "sim/bullet/synthetic_model.h"
+#include "bench/support/synthetic_model.h"
 
 #include <cmath>
 
 #include "core/types.h"
 #include "world/odometry_model.h"
 
-namespace evoball::sim {
+namespace evoball::bench {
 
 world::IrObjectTable SyntheticIrTable(const world::RobotParams& robot, int num_distances) {
   world::IrObjectTable t;
@@ -52,4 +52,4 @@ std::shared_ptr<world::RobotModel> MakeSyntheticModel(double odometry_sd_m) {
   return model;
 }
 
-}  // namespace evoball::sim
+}  // namespace evoball::bench

@@ -1,6 +1,6 @@
 #pragma once
-/// @file A self-contained RobotModel with synthetic tables, for the bullet tests, benchmarks and
-/// `evoball bench bullet` when the measured tables are not at hand: the IR reading of sensor s
+/// @file A self-contained RobotModel with synthetic tables, for the bullet tests, bench/bullet
+/// and `evoball bench bullet` when the measured tables are not at hand: the IR reading of sensor s
 /// for an object at distance d and bearing b is cos^2(b - direction_s) (front half only) times
 /// (1 - d / range), ranges 48 mm (wall) and 28 mm (ball) as in section 5.2; the odometry table
 /// holds the nominal wheel movements of each speed level. Never a substitute for the measured
@@ -12,7 +12,7 @@
 #include "world/model.h"
 #include "world/params.h"
 
-namespace evoball::sim {
+namespace evoball::bench {
 
 /// A synthetic IR table with num_distances rows of 2 mm.
 world::IrObjectTable SyntheticIrTable(const world::RobotParams& robot, int num_distances);
@@ -21,4 +21,4 @@ world::IrObjectTable SyntheticIrTable(const world::RobotParams& robot, int num_d
 /// deviation of movement per step, m (a stopped wheel has none).
 std::shared_ptr<world::RobotModel> MakeSyntheticModel(double odometry_sd_m = 0.0001);
 
-}  // namespace evoball::sim
+}  // namespace evoball::bench

@@ -1,8 +1,8 @@
 #pragma once
-/// @file The robustness run of issue 4 (done-when 2): many trials of random controllers from
-/// random start poses, checking that the physics never produces a NaN, a body outside the pitch
-/// or below the floor, or a penetration beyond a limit. Used by the tests (a small run), the
-/// benchmark and `evoball bench bullet` (the full 10,000 trials). Includes no Bullet header.
+/// @file The bullet backend's robustness run: many trials of random controllers from random
+/// start poses, checking that the physics never produces a NaN, a body outside the pitch or
+/// below the floor, or a penetration beyond a limit. Used by the tests (a small run), bench/bullet
+/// and `evoball bench bullet` (the full 10,000 trials). Includes no Bullet header.
 
 #include <cstdint>
 #include <memory>
@@ -12,7 +12,7 @@
 #include "world/backend.h"
 #include "world/model.h"
 
-namespace evoball::sim {
+namespace evoball::bench {
 
 /// What to run.
 struct RobustnessOptions {
@@ -64,8 +64,8 @@ world::TrialStart RandomStart(const world::WorldParams& world, Rng& rng);
 world::TrialStart RandomNearStart(const world::WorldParams& world, Rng& rng);
 
 /// Runs the trials; throws InputError for bad parameters.
-RobustnessReport RunRobustness(const BulletParams& params,
+RobustnessReport RunRobustness(const sim::BulletParams& params,
                                std::shared_ptr<const world::RobotModel> model,
                                const RobustnessOptions& options);
 
-}  // namespace evoball::sim
+}  // namespace evoball::bench

@@ -1,5 +1,5 @@
 #pragma once
-/// @file Fixed, seeded workloads for the engine benchmarks (bench/gp and `evoball bench gp`):
+/// @file Fixed, seeded workloads of the GP engine benchmarks (bench/gp and `evoball bench gp`):
 /// a typical 6-tree controller of about 90 nodes with its sensor vector, and classifier trees
 /// over a batch of random 32-pixel images.
 
@@ -11,18 +11,18 @@
 #include "gp/primitives.h"
 #include "gp/tree.h"
 
-namespace evoball::gp {
+namespace evoball::bench {
 
 /// The first random individual (ramped, depth <= max_depth) whose size is within tolerance nodes
 /// of target_size; deterministic in seed.
-Individual IndividualOfSize(const PrimitiveSet& primitives, int target_size, int max_depth,
-                            std::uint64_t seed, int tolerance = 0);
+gp::Individual IndividualOfSize(const gp::PrimitiveSet& primitives, int target_size, int max_depth,
+                                std::uint64_t seed, int tolerance = 0);
 
 /// Controller workload: 9 sensors (8 IR + ball detector), 6 trees, ~90 nodes.
 struct ControllerWorkload {
-  std::shared_ptr<const PrimitiveSet> language;  ///< controller language, 9 sensors, 6 trees
-  Individual controller;                         ///< exactly 90 nodes
-  std::vector<double> sensors;                   ///< one sensor vector in [0, 1]
+  std::shared_ptr<const gp::PrimitiveSet> language;  ///< controller language, 9 sensors, 6 trees
+  gp::Individual controller;                         ///< exactly 90 nodes
+  std::vector<double> sensors;                       ///< one sensor vector in [0, 1]
 };
 /// Builds the controller workload.
 ControllerWorkload MakeControllerWorkload(std::uint64_t seed = 1);
@@ -30,13 +30,13 @@ ControllerWorkload MakeControllerWorkload(std::uint64_t seed = 1);
 /// Classifier workload: `trees` random trees of 40-120 nodes (depth <= 8) and a batch of
 /// `images` random 32-pixel images.
 struct ClassifierWorkload {
-  std::shared_ptr<const PrimitiveSet> language;  ///< PIXEL + EDGE1 + MAX/MIN language
-  std::vector<Tree> trees;                       ///< the trees to evaluate
-  ImageBatch batch;                              ///< the images
-  std::int64_t nodes = 0;                        ///< total nodes over the trees
+  std::shared_ptr<const gp::PrimitiveSet> language;  ///< PIXEL + EDGE1 + MAX/MIN language
+  std::vector<gp::Tree> trees;                       ///< the trees to evaluate
+  gp::ImageBatch batch;                              ///< the images
+  std::int64_t nodes = 0;                            ///< total nodes over the trees
 };
 /// Builds the classifier workload.
 ClassifierWorkload MakeClassifierWorkload(int trees = 20, int images = 1000,
                                           std::uint64_t seed = 1);
 
-}  // namespace evoball::gp
+}  // namespace evoball::bench

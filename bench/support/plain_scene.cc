@@ -1,13 +1,8 @@
-// The benchmark scene: see scene_bench.h.
+// The plain benchmark scene: see plain_scene.h.
 
-#include "sim/lut/scene_bench.h"
+#include "bench/support/plain_scene.h"
 
-namespace evoball::sim {
-
-world::MotorCommand ReactiveCommand(const world::Observation& o) noexcept {
-  if (o.ir[2] > 0.5 || o.ir[3] > 0.5 || o.ir[1] > 0.7 || o.ir[4] > 0.7) return {7, 0};
-  return {6, 7};
-}
+namespace evoball::bench {
 
 double RunScene(world::Backend& backend, std::int64_t steps, std::uint64_t seed) {
   static constexpr double kStarts[4][3] = {
@@ -32,4 +27,4 @@ double RunScene(world::Backend& backend, std::int64_t steps, std::uint64_t seed)
   return checksum;
 }
 
-}  // namespace evoball::sim
+}  // namespace evoball::bench

@@ -1,6 +1,6 @@
 // The robustness run: random controllers from random starts, checked substep by substep.
 
-#include "sim/bullet/robustness.h"
+#include "bench/support/bullet_robustness.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +11,13 @@
 #include "core/thread_pool.h"
 #include "sim/bullet/bullet_backend.h"
 
-namespace evoball::sim {
+namespace evoball::bench {
+
+using sim::BulletBackend;
+using sim::BulletMode;
+using sim::BulletParams;
+using sim::BulletStats;
+
 namespace {
 
 // One trial's outcome.
@@ -161,4 +167,4 @@ RobustnessReport RunRobustness(const BulletParams& params,
   return rep;
 }
 
-}  // namespace evoball::sim
+}  // namespace evoball::bench
