@@ -9,7 +9,7 @@
 
 #include "core/rng.h"
 #include "sim/bullet/factory.h"
-#include "world/backend.h"
+#include "world/backend_types.h"
 #include "world/model.h"
 
 namespace evoball::bench {

@@ -10,7 +10,7 @@
 #include "core/rng.h"
 #include "core/types.h"
 #include "render/line_camera.h"
-#include "world/backend.h"
+#include "world/backend_types.h"
 #include "world/params.h"
 
 namespace evoball::render {

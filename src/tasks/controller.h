@@ -11,7 +11,7 @@
 #include "gp/tree.h"
 #include "tasks/controller_program.h"
 #include "tasks/module.h"
-#include "world/backend.h"
+#include "world/backend_types.h"
 
 namespace evoball::tasks {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <string_view>
 
-#include "world/backend.h"
+#include "world/backend_types.h"
 #include "world/params.h"
 
 namespace evoball::tasks {

@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "world/backend.h"
+#include "world/backend_types.h"
 
 namespace evoball::tasks {
 

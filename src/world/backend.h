@@ -1,9 +1,9 @@
 #pragma once
-/// @file The interface every simulator implements (lut, bullet), and the virtual-sensor model
-/// that backends call each step. Backends come from factories (sim/lut/factory.h,
+/// @file The interface every simulator implements (lut, bullet), the keys of a trial's random
+/// streams, and the virtual-sensor model that backends call each step. The data they exchange
+/// is in world/backend_types.h. Backends come from factories (sim/lut/factory.h,
 /// sim/bullet/factory.h); one instance per worker thread, never shared.
 
-#include <array>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -11,76 +11,24 @@
 #include <string_view>
 
 #include "core/rng.h"
-#include "core/types.h"
-#include "world/params.h"
+#include "world/backend_types.h"
 
 namespace evoball::world {
 
-/// A motor command: a speed-level index (0..7, into RobotParams::speed_levels) per wheel.
-struct MotorCommand {
-  int left = 3;   ///< left wheel level index
-  int right = 3;  ///< right wheel level index
+/// The random streams of a trial: a backend draws stream s from TrialRng(trial_seed, s), so that
+/// switching one noise source off leaves the other streams' numbers unchanged, and a stream has
+/// the same key in every backend.
+enum class TrialStream : std::uint64_t {
+  kMotion = 1,  ///< odometry: the sampled wheel movements
+  kIr = 2,      ///< IR reading noise
+  kBall = 3,    ///< the ball model's noise (lut; bullet's ball has none)
+  kSensor = 4,  ///< the virtual-sensor model (VirtualSensorModel::Sense)
 };
 
-/// The start of a trial: poses of robot and ball.
-struct TrialStart {
-  Pose2 robot;           ///< robot pose, m and rad
-  Vec2 ball{0.4, 0.35};  ///< ball centre on the floor plane, m
-  bool has_ball = true;  ///< false: no ball in the scene
-};
-
-/// Outputs of the object-level virtual sensors (chapter 6), normalised for the controller.
-struct VirtualReadings {
-  double ball_detector = 0.0;  ///< 1 when the ball detector fires, else 0
-  double goal_detector = 0.0;  ///< 1 when the goal detector fires, else 0
-  double ball_position = 0.0;  ///< ball-position sensor output in [0, 1] (0.5 when none)
-};
-
-/// Contacts during the last control step.
-struct Contacts {
-  bool robot_wall = false;    ///< robot touched a wall
-  bool robot_ball = false;    ///< robot touched (pushed) the ball
-  bool ball_wall = false;     ///< ball touched a wall
-  bool ball_in_goal = false;  ///< ball touched the goal region of its wall
-};
-
-/// Why a trial ended (or kNone while it runs).
-enum class Termination : std::uint8_t {
-  kNone = 0,          ///< running
-  kRobotWall = 1,     ///< robot hit a wall (thesis mode)
-  kBallInGoal = 2,    ///< the ball reached the goal (reported; tasks decide whether to stop)
-  kNumericError = 3,  ///< NaN, a body outside the pitch or below the floor: a recorded error
-};
-
-/// One physics substep or interpolation point within the last control step (for motion blur).
-struct Substep {
-  double t_s = 0.0;  ///< time since the start of the control step, s
-  Pose2 robot;       ///< robot pose, m and rad
-  Vec2 ball;         ///< ball centre, m
-};
-
-/// What the robot and an observer see after a step.
-struct Observation {
-  int step = 0;                                  ///< control steps since reset
-  std::array<double, kNumIr> ir{};               ///< proximity readings normalised to [0, 1]
-  VirtualReadings sensors;                       ///< virtual-sensor outputs
-  Contacts contacts;                             ///< contacts in the last step
-  Pose2 robot;                                   ///< robot pose, m and rad
-  Vec2 ball{0.0, 0.0};                           ///< ball centre, m
-  Vec2 ball_velocity{0.0, 0.0};                  ///< ball velocity, m/s
-  bool has_ball = true;                          ///< whether the scene has a ball
-  MotorCommand command;                          ///< the command applied in the last step
-  Termination termination = Termination::kNone;  ///< set when the trial has ended
-};
-
-/// What a virtual-sensor model may look at to produce its readings.
-struct SenseContext {
-  const WorldParams* world = nullptr;  ///< scene geometry
-  Pose2 robot;                         ///< robot pose at the end of the step
-  Vec2 ball{0.0, 0.0};                 ///< ball centre
-  bool has_ball = true;                ///< whether there is a ball
-  std::span<const Substep> substeps;   ///< motion within the step (for blur), may be empty
-};
+/// The generator of stream s of the trial seeded trial_seed: Rng::Derive(trial_seed, {s}).
+inline Rng TrialRng(std::uint64_t trial_seed, TrialStream s) {
+  return Rng::Derive(trial_seed, {static_cast<std::uint64_t>(s)});
+}
 
 /// Produces virtual-sensor readings each step: from characterisation tables (lut, and bullet
 /// before live sensors) or from rendered frames and evolved sensors (bullet, live).
@@ -88,7 +36,7 @@ struct SenseContext {
 class VirtualSensorModel {
  public:
   virtual ~VirtualSensorModel() = default;
-  /// Readings for this context; rng is the trial's stream.
+  /// Readings for this context; rng is the trial's TrialStream::kSensor stream.
   virtual VirtualReadings Sense(const SenseContext& context, Rng& rng) noexcept = 0;
 };
 
@@ -99,7 +47,8 @@ using VirtualSensorFactory = std::function<std::unique_ptr<VirtualSensorModel>()
 class Backend {
  public:
   virtual ~Backend() = default;
-  /// Starts a trial; every random number in it comes from trial_seed. Throws InputError for a
+  /// Starts a trial; every random number in it comes from trial_seed (one TrialRng stream per
+  /// noise source). Throws InputError for a
   /// start outside the pitch or overlapping a wall.
   virtual void Reset(const TrialStart& start, std::uint64_t trial_seed) = 0;
   /// Applies a command for one control step (RobotParams::control_step_s). After termination

@@ -7,7 +7,7 @@
 
 #include "core/rng.h"
 #include "core/types.h"
-#include "world/backend.h"
+#include "world/backend_types.h"
 #include "world/params.h"
 
 namespace evoball::world {

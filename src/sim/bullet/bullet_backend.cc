@@ -1,6 +1,8 @@
-// The bullet backend: floor, walls, Khepera and tennis ball as Bullet rigid bodies, with the
-// measured odometry (a force-limited servo onto the sampled arc) and IR tables overriding what
-// Bullet would compute. Model, parameters and determinism: docs/bullet.md.
+// The bullet backend: the floor, the four walls, the Khepera and the tennis ball as Bullet rigid
+// bodies. Bullet computes the contacts and the ball's motion; the robot's motion comes from the
+// measured odometry (a force-limited velocity servo pulls the body onto the arc sampled from the
+// odometry table) and its IR readings from the measured IR tables. Model, parameters and
+// determinism: docs/bullet.md.
 
 #include "sim/bullet/bullet_backend.h"
 
@@ -31,9 +33,10 @@ constexpr double kOnFloorTolerance = 0.0005;  // ball centre within r + this is 
 // The ball starts this far into the floor so that its first contact is processed at once (a
 // contact with a positive distance is not, with contact processing threshold 0), m.
 constexpr double kBallStartSink = 1e-6;
-constexpr int kMaxProxies = 16;
-constexpr double kRobotSpeculativeDistance =
-    0.001;  // contact processing threshold, m  // broadphase handles (7 bodies)
+constexpr int kMaxProxies = 16;  // broadphase handles (7 bodies: floor, 4 walls, robot, ball)
+// The robot's contact processing threshold: robot-wall contacts up to this far ahead are
+// solved speculatively, m.
+constexpr double kRobotSpeculativeDistance = 0.001;
 
 // What a collision object is (its user index).
 enum BodyKind : int { kFloor = 1, kWall = 2, kGoalWall = 3, kRobot = 4, kBall = 5 };
@@ -510,9 +513,9 @@ void BulletBackend::Reset(const world::TrialStart& start, std::uint64_t trial_se
     m.solver->reset();
   }
   m.AddBodies(start);
-  m.motion_rng = Rng::Derive(trial_seed, {1});
-  m.ir_rng = Rng::Derive(trial_seed, {2});
-  m.sensor_rng = Rng::Derive(trial_seed, {3});
+  m.motion_rng = world::TrialRng(trial_seed, world::TrialStream::kMotion);
+  m.ir_rng = world::TrialRng(trial_seed, world::TrialStream::kIr);
+  m.sensor_rng = world::TrialRng(trial_seed, world::TrialStream::kSensor);
   m.stats = BulletStats{};
   m.stats.min_ball_z_m = m.stats.max_ball_z_m = start.has_ball ? m.wp().ball.radius_m : 0.0;
   m.ball_on_floor = true;

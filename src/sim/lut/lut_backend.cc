@@ -99,10 +99,10 @@ void LutBackend::Reset(const world::TrialStart& start, std::uint64_t trial_seed)
       throw InputError("", 0, "start.ball",
                        fmt::format("ball overlaps the robot by {:.4f} m", -gap));
   }
-  motion_rng_ = Rng::Derive(trial_seed, {1});
-  ir_rng_ = Rng::Derive(trial_seed, {2});
-  ball_rng_ = Rng::Derive(trial_seed, {3});
-  sensor_rng_ = Rng::Derive(trial_seed, {4});
+  motion_rng_ = world::TrialRng(trial_seed, world::TrialStream::kMotion);
+  ir_rng_ = world::TrialRng(trial_seed, world::TrialStream::kIr);
+  ball_rng_ = world::TrialRng(trial_seed, world::TrialStream::kBall);
+  sensor_rng_ = world::TrialRng(trial_seed, world::TrialStream::kSensor);
   obs_ = world::Observation{};
   obs_.robot = {p.x, p.y, WrapAngle(p.theta)};
   heading_cos_ = std::cos(obs_.robot.theta);

@@ -30,7 +30,7 @@ TEST(BulletBackend, RobotFollowsTheSampledOdometry) {
   ts.has_ball = false;
   const std::uint64_t seed = 42;
   b.Reset(ts, seed);
-  Rng motion = Rng::Derive(seed, {1});  // the backend's motion stream (docs/bullet.md)
+  Rng motion = world::TrialRng(seed, world::TrialStream::kMotion);  // the backend's motion stream
   const double D = model->params.robot.wheel_base_m;
   Pose2 expected = ts.robot;
   for (MotorCommand c : {MotorCommand{7, 7}, MotorCommand{5, 7}, MotorCommand{7, 2},
@@ -55,7 +55,7 @@ TEST(BulletBackend, IrReadingsComeFromTheMeasuredTables) {
   ts.ball = {0.3, 0.3};
   const std::uint64_t seed = 9;
   b.Reset(ts, seed);
-  Rng ir = Rng::Derive(seed, {2});  // the backend's IR noise stream
+  Rng ir = world::TrialRng(seed, world::TrialStream::kIr);  // the backend's IR noise stream
   std::array<double, world::kNumIr> want{};
   world::ComputeIr(*model->ir, model->params, ts.robot, &ts.ball, &ir, &want);
   EXPECT_EQ(b.observation().ir, want);
