@@ -1,8 +1,8 @@
-// `evoball bench render`: line-camera frame costs on one core (issue 5, "Done when" 3):
-// microseconds per 64-pixel frame still and while spinning (motion blur), and images per second
-// for dataset-style rendering (random pose, ball and light each frame). Each figure is the median
-// of --repetitions runs; wall and CPU time are both given (CPU time is steadier on a shared
-// machine). LP_NUM_THREADS=0 is set unless already given. --gl picks the backend (osmesa, egl,
+// `evoball bench render`: line-camera frame costs on one core: microseconds per 64-pixel frame
+// still and while spinning (motion blur), and images per second for dataset-style rendering
+// (random pose, ball and light each frame). Each figure is the median of --repetitions runs;
+// wall and CPU time are both given (CPU time is steadier on a shared machine). LP_NUM_THREADS is
+// 0 unless the user set it (main.cc). --gl picks the backend (osmesa, egl,
 // auto, or all: every backend available here, one after the other).
 
 #include <fmt/core.h>
@@ -107,7 +107,6 @@ bool RunOne(const BenchRenderOptions& o, render::GlBackend backend) {
 int Run(const BenchRenderOptions& o) {
   if (o.frames < 1) throw InputError("", 0, "--frames", "must be at least 1");
   if (o.repetitions < 1) throw InputError("", 0, "--repetitions", "must be at least 1");
-  setenv("LP_NUM_THREADS", "0", 0);
   if (o.gl == "all") {
     int made = 0;
     for (render::GlBackend b : {render::GlBackend::kOsMesa, render::GlBackend::kEgl}) {

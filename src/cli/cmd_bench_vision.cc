@@ -1,10 +1,10 @@
-// `evoball bench vision`: virtual-sensor costs on one thread (issue 6, "Done when" 1 and 3):
-// planning and rendering a dataset (images per second), one training run at the Done-when-3
-// size (population 1,000, all 50 generations, 1,000 training images; seconds per sensor), and a
-// trained sensor on the test images (evaluations per second, one by one and as a batch). Each
-// figure is the median of --repetitions runs, in wall and process CPU time (CPU time is steadier
-// on a shared machine). The Google Benchmark twin is bench/vision. LP_NUM_THREADS=0 is set
-// unless already given.
+// `evoball bench vision`: virtual-sensor costs on one thread: planning and rendering a dataset
+// (images per second), one training run at the shipped size (population 1,000, all 50
+// generations, 1,000 training images; seconds per sensor), and a trained sensor on the test
+// images (evaluations per second, one by one and as a batch). Each figure is the median of
+// --repetitions runs, in wall and process CPU time (CPU time is steadier on a shared machine).
+// The Google Benchmark twin is bench/vision. LP_NUM_THREADS is 0 unless the user set it
+// (main.cc).
 
 #include <fmt/core.h>
 
@@ -73,7 +73,6 @@ void Row(const std::string& what, const Timing& t, double count, const char* uni
 int Run(const BenchVisionOptions& o) {
   if (o.repetitions < 1) throw InputError("", 0, "--repetitions", "must be at least 1");
   if (o.render_images < 1) throw InputError("", 0, "--render-images", "must be at least 1");
-  setenv("LP_NUM_THREADS", "0", 0);
   std::string why;
   if (!render::RenderAvailable(&why)) {
     fmt::print(stderr, "evoball: error: cannot render: {}\n", why);

@@ -109,7 +109,6 @@ int Run(const RenderOptions& o) {
   if (!(o.height >= 1 && o.height <= 1024))
     throw InputError("", 0, "--height", "must be in [1, 1024]");
 
-  setenv("LP_NUM_THREADS", "0", 0);  // llvmpipe on the calling thread: fastest for tiny images
   std::unique_ptr<render::LineCamera> cam;
   try {
     cam = render::MakeLineCamera(camera, world, appearance);

@@ -64,7 +64,6 @@ int RunReplay(const ReplayCliOptions& o) {
   // Checks the page data before the (slow) rendering.
   io::ReplayViewerHtml(tracks, scene.world, page);
   if (!o.no_camera) {
-    setenv("LP_NUM_THREADS", "0", 0);  // llvmpipe on the calling thread: fastest for tiny images
     io::ReplayRenderOptions render;
     render.motion = !o.still && scene.camera.motion_blur;
     render.seed = o.seed;

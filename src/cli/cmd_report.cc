@@ -46,7 +46,6 @@ int RunReport(const ReportCliOptions& o) {
   const std::string config = o.config.empty() ? io::ReportConfigPath(o.dir, kind) : o.config;
   const io::ReplayScene scene = io::LoadReplayScene(config, o.sets, o.appearance);
   if (!tracks.empty() && !o.no_camera) {
-    setenv("LP_NUM_THREADS", "0", 0);  // llvmpipe on the calling thread: fastest for tiny images
     io::ReplayRenderOptions render;
     render.motion = scene.camera.motion_blur;
     render.seed = o.seed;

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 
 #include "cli/build_info.h"
@@ -54,6 +55,10 @@ int Main(int argc, char** argv) {
 }  // namespace evoball::cli
 
 int main(int argc, char** argv) {
+  // llvmpipe (OSMesa and EGL) rasterises on the calling thread: the fastest for the tiny frames
+  // of every command that renders (render, replay, report, dataset, sensor, live-sensor evolve,
+  // eval and transfer, bench). Set here, before any command runs, unless the user set it.
+  setenv("LP_NUM_THREADS", "0", 0);
   try {
     return evoball::cli::Main(argc, argv);
   } catch (const evoball::InputError& e) {
