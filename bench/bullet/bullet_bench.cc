@@ -1,4 +1,4 @@
-// Bullet backend speed (issue 4, done-when 5): control steps per second per core without and
+// Bullet backend speed: control steps per second per core without and
 // with contacts, the cost of a Reset (world reused or rebuilt), and the full 10,000-trial
 // robustness run. Run: build/<dir>/bench/bullet/bullet_bench --benchmark_repetitions=5.
 
@@ -81,7 +81,7 @@ void BM_Reset(benchmark::State& state) {
 }
 BENCHMARK(BM_Reset)->Arg(0)->Arg(1);
 
-// The full robustness run of done-when 2 (10,000 trials of 50 steps, one thread).
+// The full robustness run (10,000 trials of 50 steps, one thread).
 void BM_Robustness10k(benchmark::State& state) {
   RobustnessOptions o;
   o.trials = 10000;

@@ -1,4 +1,4 @@
-// Engine benchmarks (issue 2): controller evaluations/s for a 90-node 6-tree controller on one
+// GP engine benchmarks: controller evaluations/s for a 90-node 6-tree controller on one
 // sensor vector; classifier node evaluations/s over a batch of 1,000 32-pixel images; tree
 // generation; crossover. Run: build/<dir>/bench/gp/gp_bench --benchmark_repetitions=5
 

@@ -1,4 +1,4 @@
-// Line-camera frame costs (issue 5, "Done when" 3): a 64-pixel frame unblurred, with motion blur
+// Line-camera frame costs: a 64-pixel frame unblurred, with motion blur
 // while spinning (1 rev/s by default), and dataset-style random frames. One camera, one thread;
 // each benchmark runs for the OSMesa and the EGL surfaceless backend (/osmesa, /egl).
 // LP_NUM_THREADS=0 (llvmpipe rasterises on the calling thread) is set unless already given: it is

@@ -1,3 +1,3 @@
-# Robot-task speed on one core (issue 3, Done-when 7; docs/experiments.md, "Speed").
+# Robot-task speed on one core (docs/experiments.md, "Speed").
 evoball_bench(bench_tasks SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/bench_tasks.cc
               LIBS evoball_bench_support evoball_io evoball_tasks evoball_sim_lut evoball_world evoball_gp evoball_core)

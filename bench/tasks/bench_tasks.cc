@@ -1,4 +1,4 @@
-// Robot-task benchmarks on one core (issue 3, Done-when 7), the Google Benchmark twin of
+// Robot-task benchmarks on one core, the Google Benchmark twin of
 // `evoball bench tasks`: control steps per second of (a) a GP controller with every sensor on
 // (the homing config's lut backend: IR and odometry noise, characterised virtual sensors),
 // (b) the plain scene (one robot, the ball, the walls, IR only, a trivial reactive controller),

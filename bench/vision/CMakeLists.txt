@@ -1,4 +1,4 @@
-# Virtual-sensor costs (issue 6): dataset images/s, seconds per trained sensor, sensor
+# Virtual-sensor costs: dataset images/s, seconds per trained sensor, sensor
 # evaluations/s (docs/vision.md, "Speed").
 evoball_bench(vision_bench SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/vision_bench.cc
               LIBS evoball_io evoball_vision evoball_render evoball_gp evoball_world evoball_core)

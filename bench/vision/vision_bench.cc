@@ -1,5 +1,5 @@
-// Virtual-sensor costs on one thread (issue 6, "Done when" 1 and 3): planning and rendering the
-// default dataset (images per second), training a sensor at the Done-when-3 size (population
+// Virtual-sensor costs on one thread: planning and rendering the
+// default dataset (images per second), training a sensor at the shipped size (population
 // 1,000, 50 generations, 1,000 training images; seconds per sensor and generations per second),
 // and running a trained sensor on a batch of images (evaluations per second, one by one through
 // Sensor::Raw and as a batch through gp::EvaluateClassifierBatch). The dataset is the default
@@ -88,7 +88,7 @@ BENCHMARK(BM_DatasetRender)
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime();
 
-// One training run of the shipped config at the Done-when-3 size: population 1,000, all 50
+// One training run of the shipped config at its full size: population 1,000, all 50
 // generations (no early stop), 1,000 training images, 1,000 validation images, no baselines.
 void BM_TrainSensor(benchmark::State& state, const char* config_file) {
   const Dataset& dataset = DefaultDataset();

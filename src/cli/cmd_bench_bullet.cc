@@ -1,7 +1,7 @@
-// `evoball bench bullet`: the bullet backend's robustness run (issue 4, done-when 2: random
-// controllers from random starts; no NaN, nothing outside the pitch or below the floor, no
-// penetration beyond 1 mm) and its speed in control steps per second per core, free and with
-// contacts (done-when 5). Exit status 0 when every trial passed, 1 otherwise, 2 on bad input.
+// `evoball bench bullet`: the bullet backend's robustness run (random controllers from random
+// starts; no NaN, nothing outside the pitch or below the floor, no penetration beyond 1 mm) and
+// its speed in control steps per second per core, free and with contacts. Exit status 0 when every
+// trial passed, 1 otherwise, 2 on bad input.
 
 #include <fmt/core.h>
 

@@ -1,4 +1,4 @@
-// `evoball bench gp`: the GP engine figures of issue 2's Done-when 6 on one core, from a
+// `evoball bench gp`: the GP engine's speed on one core, from a
 // self-timed loop (median of repetitions): controller evaluations/s of a 90-node 6-tree
 // controller on one sensor vector, and classifier node evaluations/s over a batch of 1,000
 // 32-pixel images. bench/gp/gp_bench.cc measures the same with Google Benchmark.

@@ -1,7 +1,7 @@
-// `evoball bench tasks`: the robot-task figures of issue 3's Done-when 7 on one core: control
+// `evoball bench tasks`: the robot-task speed figures on one core: control
 // steps per second of a GP controller with every sensor on, of the plain scene (IR only, a
 // trivial reactive controller), and seconds per whole ball-homing evolution (median of runs).
-// bench/tasks/tasks_bench.cc measures the same with Google Benchmark.
+// bench/tasks/bench_tasks.cc measures the same with Google Benchmark.
 
 #include <fmt/core.h>
 

@@ -1,4 +1,4 @@
-# dist: MPI island evolution and sweeps (issue 8). Optional: without MPI the session throws a
+# dist: MPI island evolution and sweeps (docs/mpi.md). Optional: without MPI the session throws a
 # clear InputError and everything else builds and passes as before.
 evoball_glob_layer(dist ${CMAKE_CURRENT_SOURCE_DIR}
                    LIBS evoball_io evoball_tasks evoball_gp evoball_core fmt::fmt)

@@ -1,5 +1,5 @@
 #pragma once
-/// @file Koza's 6-multiplexer in Lee's controller language: the engine benchmark of issue 2.
+/// @file Koza's 6-multiplexer in Lee's controller language: a benchmark problem of the GP engine.
 /// Six sensor terminals a0 a1 d0 d1 d2 d3 carry the address and data bits as 0/1 values and
 /// are compared (GE) with each other or with constants in [0,1]; one tree gives the output bit,
 /// which must equal d[a0 + 2 a1]. Fitness = hits over the 64 cases.

@@ -1,5 +1,5 @@
 #pragma once
-/// @file A toy image task in the classifier language (issue 2's engine benchmark): generated
+/// @file A toy image task in the classifier language (a benchmark of the GP engine): generated
 /// 32-pixel line images with 1-3 bright Gaussian blobs on a noisy background; the class is
 /// "the brightest blob is in the left half". A tree's output > 0 means "left"; fitness is the
 /// proportion of the training images classified correctly (thesis section 6.3).

@@ -128,7 +128,7 @@ struct Verdicts {
   int robot_hit_wall = 0;     ///< trials that ended by the robot hitting a wall
   double mean_fitness = 0.0;  ///< mean trial fitness
   /// True when the task's own verdict holds in every trial (reached / pushed / all sectors /
-  /// scored), the test of issue 3's Done-when items.
+  /// scored): the controller solves the task from every start.
   bool all_succeeded = false;
   /// True when the verdict holds in at least one trial.
   bool any_succeeded = false;

@@ -275,7 +275,7 @@ TEST(EvolveSelectionTest, FinishedRunDeliversTheReevaluatedSelection) {
       << selected;
 }
 
-// issue 4: every shipped experiment config evaluates controllers in the bullet backend (one
+// Every shipped experiment config evaluates controllers in the bullet backend (one
 // small generation, one repeat per start, no re-selection: seconds each).
 TEST(EvolveBulletTest, EveryShippedExperimentConfigEvaluatesInBullet) {
   TempDir dir;

@@ -97,7 +97,7 @@ TEST(TrainConfigIo, ShippedConfigsCarryTheThesisParameters) {
   const vision::TrainConfig g = LoadTrainConfig("configs/sensors/goal_detector.yaml");
   EXPECT_EQ(g.gp.max_depth_crossover, 14);
   EXPECT_EQ(g.train_split, "goal_train");
-  // Done-when 2 asks for the goal detector's score on the mixed validation set too.
+  // The goal detector is scored on the mixed validation set too.
   EXPECT_EQ(g.report_splits, std::vector<std::string>{"validation"});
   EXPECT_TRUE(b.report_splits.empty());
   const vision::TrainConfig p = LoadTrainConfig("configs/sensors/ball_position.yaml");

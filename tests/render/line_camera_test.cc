@@ -1,4 +1,4 @@
-// Known scenes through the line camera (issue 5, "Done when" 1), run against every GL backend
+// Known scenes through the line camera, run against every GL backend
 // (OSMesa and EGL surfaceless; a backend this machine lacks is skipped with the reason).
 
 #include "render/line_camera.h"

@@ -1,4 +1,4 @@
-// The renderer draws the geometry world::ComputeView computes (issue 5, "Done when" 2): for
+// The renderer draws the geometry world::ComputeView computes: for
 // 1,000 random poses the ball's and the goal's pixel extents, rendered alone over the vertical
 // spread, agree with the geometric angular extents within one pixel.
 

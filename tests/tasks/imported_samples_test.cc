@@ -1,4 +1,4 @@
-// Issue 3, Done-when 5: ball homing evolves on the real measured Khepera IR samples
+// Ball homing evolves on the real measured Khepera IR samples
 // (../shared/data/khepera-ir/, imported with the `evoball lut import-nolfi` code path).
 
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
-// Done-when 2 and 3 of issue 4: random controllers from random starts never break the physics
-// (a small version of the 10,000-trial run), and the same trial seed gives a byte-identical
-// trajectory across runs, after resets, with a rebuilt world and on two threads; a golden hash
-// pins it.
+// Robustness and determinism of the bullet backend: random controllers from random starts never
+// break the physics (a small version of the 10,000-trial run), and the same trial seed gives a
+// byte-identical trajectory across runs, after resets, with a rebuilt world and on two threads; a
+// golden hash pins it.
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Done-when 1 of issue 4: the ball rolls with the constant-torque deceleration, rebounds with
+// Bullet physics: the ball rolls with the constant-torque deceleration, rebounds with
 // the configured restitution, is deflected by an offset push, and a wall stops the robot.
 
 #include <gtest/gtest.h>
