@@ -185,6 +185,33 @@ TEST_P(BackendSuite, NothingHappensAfterTermination) {
   EXPECT_EQ(b->observation().robot.x, before.robot.x);
 }
 
+// Records the first number of the stream each Sense call gets, and reads nothing.
+class StreamRecorder final : public world::VirtualSensorModel {
+ public:
+  explicit StreamRecorder(std::vector<std::uint64_t>* draws) : draws_(draws) {}
+  world::VirtualReadings Sense(const world::SenseContext&, Rng& rng) noexcept override {
+    draws_->push_back(rng.Next());
+    return {};
+  }
+
+ private:
+  std::vector<std::uint64_t>* draws_;
+};
+
+TEST_P(BackendSuite, VirtualSensorsDrawFromTheSensorStream) {
+  // Every backend hands the sensor model the trial's TrialStream::kSensor stream, so that the
+  // same trial seed gives the same sensor noise in lut and bullet.
+  std::vector<std::uint64_t> draws;
+  auto model = std::make_shared<world::RobotModel>(*SuiteModel());
+  model->sensors = [&draws] { return std::make_unique<StreamRecorder>(&draws); };
+  auto b = GetParam().make(model);
+  b->Reset(Start(0.4, 0.35, 0.0), 42);
+  b->Step(kFullAhead);
+  ASSERT_FALSE(draws.empty()) << "the sensor model was never asked";
+  EXPECT_EQ(draws[0], world::TrialRng(42, world::TrialStream::kSensor).Next())
+      << "the sensor model's stream is not TrialRng(seed, TrialStream::kSensor)";
+}
+
 INSTANTIATE_TEST_SUITE_P(Lut, BackendSuite,
                          ::testing::Values(BackendCase{
                              "lut",
