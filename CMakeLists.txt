@@ -40,6 +40,8 @@ add_subdirectory(src/io)
 add_subdirectory(src/app)
 add_subdirectory(src/report)
 add_subdirectory(src/dist)
+# benchmark and test scaffolding (not a product layer); the cli's `evoball bench` links it.
+add_subdirectory(bench/support)
 add_subdirectory(src/cli)
 
 if(EVOBALL_BUILD_TESTS)

@@ -12,7 +12,8 @@ function(evoball_test name)
                        PROPERTIES ENVIRONMENT "EVOBALL_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endfunction()
 
-foreach(layer core gp world sim/lut sim/bullet sim render vision tasks config io app report dist cli)
+foreach(layer core gp world sim/lut sim/bullet sim render vision tasks config io app report dist cli
+              bench/support)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

@@ -1,4 +1,4 @@
-// Bullet backend speed (issue 4, done-when 5): control steps per second per core without and
+// Bullet backend speed: control steps per second per core without and
 // with contacts, the cost of a Reset (world reused or rebuilt), and the full 10,000-trial
 // robustness run. Run: build/<dir>/bench/bullet/bullet_bench --benchmark_repetitions=5.
 
@@ -6,12 +6,17 @@
 
 #include <memory>
 
+#include "bench/support/bullet_robustness.h"
+#include "bench/support/synthetic_model.h"
 #include "sim/bullet/bullet_backend.h"
-#include "sim/bullet/robustness.h"
-#include "sim/bullet/synthetic_model.h"
 
 namespace evoball::sim {
 namespace {
+
+using bench::MakeSyntheticModel;
+using bench::RobustnessOptions;
+using bench::RobustnessReport;
+using bench::RunRobustness;
 
 // Free driving: the robot circles in open space, the ball rests far away (only its floor
 // contact is active).
@@ -76,7 +81,7 @@ void BM_Reset(benchmark::State& state) {
 }
 BENCHMARK(BM_Reset)->Arg(0)->Arg(1);
 
-// The full robustness run of done-when 2 (10,000 trials of 50 steps, one thread).
+// The full robustness run (10,000 trials of 50 steps, one thread).
 void BM_Robustness10k(benchmark::State& state) {
   RobustnessOptions o;
   o.trials = 10000;

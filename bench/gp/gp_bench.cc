@@ -1,17 +1,23 @@
-// Engine benchmarks (issue 2): controller evaluations/s for a 90-node 6-tree controller on one
+// GP engine benchmarks: controller evaluations/s for a 90-node 6-tree controller on one
 // sensor vector; classifier node evaluations/s over a batch of 1,000 32-pixel images; tree
 // generation; crossover. Run: build/<dir>/bench/gp/gp_bench --benchmark_repetitions=5
 
 #include <benchmark/benchmark.h>
 
+#include "bench/support/gp_workloads.h"
 #include "core/rng.h"
 #include "gp/languages.h"
 #include "gp/operators.h"
 #include "gp/params.h"
-#include "gp/workloads.h"
 
 namespace evoball::gp {
 namespace {
+
+using bench::ClassifierWorkload;
+using bench::ControllerWorkload;
+using bench::IndividualOfSize;
+using bench::MakeClassifierWorkload;
+using bench::MakeControllerWorkload;
 
 void BM_ControllerEvaluation(benchmark::State& state) {
   const ControllerWorkload w = MakeControllerWorkload();

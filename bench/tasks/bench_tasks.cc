@@ -1,4 +1,4 @@
-// Robot-task benchmarks on one core (issue 3, Done-when 7), the Google Benchmark twin of
+// Robot-task benchmarks on one core, the Google Benchmark twin of
 // `evoball bench tasks`: control steps per second of (a) a GP controller with every sensor on
 // (the homing config's lut backend: IR and odometry noise, characterised virtual sensors),
 // (b) the plain scene (one robot, the ball, the walls, IR only, a trivial reactive controller),
@@ -12,6 +12,7 @@
 #include <string>
 
 #include "app/backend_setup.h"
+#include "bench/support/plain_scene.h"
 #include "config/config_reader.h"
 #include "config/lut_config.h"
 #include "config/run_config.h"
@@ -21,7 +22,6 @@
 #include "gp/operators.h"
 #include "sim/lut/factory.h"
 #include "tasks/controller.h"
-#include "tasks/reactive_controller.h"
 #include "tasks/robot_experiment.h"
 
 namespace evoball {
@@ -74,7 +74,7 @@ BENCHMARK(BM_GpControllerAllSensors)->Arg(8)->Arg(5)->Unit(benchmark::kMilliseco
 void BM_PlainSceneReactive(benchmark::State& state) {
   auto model = app::MakeRobotModel(world::WorldParams{}, config::TablePaths{}, {});
   auto backend = sim::MakeLutBackend(sim::LutParams{}, model);
-  tasks::ReactiveController controller;
+  bench::ReactiveController controller;
   world::TrialStart start;
   start.robot = {0.2, 0.2, 0.3};
   start.ball = {0.4, 0.35};

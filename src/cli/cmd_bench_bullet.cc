@@ -1,7 +1,7 @@
-// `evoball bench bullet`: the bullet backend's robustness run (issue 4, done-when 2: random
-// controllers from random starts; no NaN, nothing outside the pitch or below the floor, no
-// penetration beyond 1 mm) and its speed in control steps per second per core, free and with
-// contacts (done-when 5). Exit status 0 when every trial passed, 1 otherwise, 2 on bad input.
+// `evoball bench bullet`: the bullet backend's robustness run (random controllers from random
+// starts; no NaN, nothing outside the pitch or below the floor, no penetration beyond 1 mm) and
+// its speed in control steps per second per core, free and with contacts. Exit status 0 when every
+// trial passed, 1 otherwise, 2 on bad input.
 
 #include <fmt/core.h>
 
@@ -12,6 +12,8 @@
 #include <vector>
 
 #include "app/backend_setup.h"
+#include "bench/support/bullet_robustness.h"
+#include "bench/support/synthetic_model.h"
 #include "cli/command.h"
 #include "config/bullet_config.h"
 #include "config/config_reader.h"
@@ -20,8 +22,6 @@
 #include "core/error.h"
 #include "io/files.h"
 #include "sim/bullet/factory.h"
-#include "sim/bullet/robustness.h"
-#include "sim/bullet/synthetic_model.h"
 #include "world/model.h"
 
 namespace evoball::cli {
@@ -73,9 +73,9 @@ std::shared_ptr<const world::RobotModel> LoadModel(const BenchBulletOptions& o,
              paths.odometry + ")";
     return app::MakeRobotModel(world::WorldParams{}, paths, {});
   }
-  *which = "synthetic (sim/bullet/synthetic_model.h; the measured tables are not installed)";
-  if (o.tables == "synthetic") *which = "synthetic (sim/bullet/synthetic_model.h)";
-  return sim::MakeSyntheticModel();
+  *which = "synthetic (bench/support/synthetic_model.h; the measured tables are not installed)";
+  if (o.tables == "synthetic") *which = "synthetic (bench/support/synthetic_model.h)";
+  return bench::MakeSyntheticModel();
 }
 
 // Control steps per CPU second of one scenario run for n steps.
@@ -99,13 +99,13 @@ void Run(const BenchBulletOptions& o, int* exit_status) {
   const auto model = LoadModel(o, &which);
   fmt::print("bullet robustness: {} trials x {} steps, seed {}, {} thread(s), tables {}\n",
              o.trials, o.steps, o.seed, o.threads, which);
-  sim::RobustnessOptions ro;
+  bench::RobustnessOptions ro;
   ro.trials = o.trials;
   ro.steps = o.steps;
   ro.seed = o.seed;
   ro.threads = o.threads;
   const double c0 = CpuSeconds(), w0 = WallSeconds();
-  const sim::RobustnessReport r = sim::RunRobustness(params, model, ro);
+  const bench::RobustnessReport r = bench::RunRobustness(params, model, ro);
   const double cpu = CpuSeconds() - c0, wall = WallSeconds() - w0;
   fmt::print("  control steps      {} ({} physics substeps)\n", r.steps, r.substeps);
   fmt::print("  numeric errors     {}\n", r.numeric_errors);

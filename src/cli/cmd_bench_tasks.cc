@@ -1,7 +1,7 @@
-// `evoball bench tasks`: the robot-task figures of issue 3's Done-when 7 on one core: control
+// `evoball bench tasks`: the robot-task speed figures on one core: control
 // steps per second of a GP controller with every sensor on, of the plain scene (IR only, a
 // trivial reactive controller), and seconds per whole ball-homing evolution (median of runs).
-// bench/tasks/tasks_bench.cc measures the same with Google Benchmark.
+// bench/tasks/bench_tasks.cc measures the same with Google Benchmark.
 
 #include <fmt/core.h>
 
@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "app/backend_setup.h"
+#include "bench/support/plain_scene.h"
 #include "cli/command.h"
 #include "config/config_reader.h"
 #include "config/lut_config.h"
@@ -23,7 +24,6 @@
 #include "gp/operators.h"
 #include "sim/lut/factory.h"
 #include "tasks/controller.h"
-#include "tasks/reactive_controller.h"
 #include "tasks/robot_experiment.h"
 
 namespace evoball::cli {
@@ -101,7 +101,7 @@ int RunBenchTasks(const BenchTasksOptions& o) {
   // the plain scene: IR only, no virtual sensors, a reactive controller.
   auto plain_model = app::MakeRobotModel(setup.world, config::TablePaths{}, {});
   auto plain = sim::MakeLutBackend(sim::LutParams{}, plain_model);
-  tasks::ReactiveController reactive;
+  bench::ReactiveController reactive;
   world::TrialStart open = start;
   open.robot = {0.2, 0.2, 0.3};
   std::vector<double> plain_rates;

@@ -66,6 +66,7 @@ int RunReplay(const ReplayCliOptions& o) {
   if (!o.no_camera) {
     setenv("LP_NUM_THREADS", "0", 0);  // llvmpipe on the calling thread: fastest for tiny images
     report::ReplayRenderOptions render;
+    report::ReplayRenderOptions render;
     render.motion = !o.still && scene.camera.motion_blur;
     render.seed = o.seed;
     std::string why;

@@ -48,6 +48,7 @@ int RunReport(const ReportCliOptions& o) {
   if (!tracks.empty() && !o.no_camera) {
     setenv("LP_NUM_THREADS", "0", 0);  // llvmpipe on the calling thread: fastest for tiny images
     report::ReplayRenderOptions render;
+    report::ReplayRenderOptions render;
     render.motion = scene.camera.motion_blur;
     render.seed = o.seed;
     std::string why;
