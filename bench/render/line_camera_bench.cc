@@ -1,6 +1,7 @@
-// Line-camera frame costs (issue 5, "Done when" 3): a 64-pixel frame unblurred, with motion blur
-// while spinning (1 rev/s by default), and dataset-style random frames. One camera, one thread;
-// each benchmark runs for the OSMesa and the EGL surfaceless backend (/osmesa, /egl).
+// Line-camera frame costs: a 64-pixel frame unblurred, with motion blur while spinning (1 rev/s:
+// 32 sub-frames), and dataset-style random frames. One camera, one thread; each benchmark runs
+// for the OSMesa and the EGL surfaceless GL backends and the ray caster (/gl:1 OSMesa, /gl:2 EGL,
+// /gl:3 raycast).
 // LP_NUM_THREADS=0 (llvmpipe rasterises on the calling thread) is set unless already given: it is
 // the fastest for these tiny framebuffers.
 
@@ -32,7 +33,8 @@ std::unique_ptr<LineCamera> Camera(benchmark::State& state) {
 
 void Backends(benchmark::internal::Benchmark* b) {
   b->ArgName("gl");
-  for (GlBackend g : {GlBackend::kOsMesa, GlBackend::kEgl}) b->Arg(static_cast<int>(g));
+  for (GlBackend g : {GlBackend::kOsMesa, GlBackend::kEgl, GlBackend::kRaycast})
+    b->Arg(static_cast<int>(g));
 }
 
 // A still frame of ball and goal.
@@ -67,7 +69,8 @@ void BM_FrameSpinning(benchmark::State& state) {
 }
 BENCHMARK(BM_FrameSpinning)
     ->ArgNames({"gl", "dps"})
-    ->ArgsProduct({{static_cast<int>(GlBackend::kOsMesa), static_cast<int>(GlBackend::kEgl)},
+    ->ArgsProduct({{static_cast<int>(GlBackend::kOsMesa), static_cast<int>(GlBackend::kEgl),
+                    static_cast<int>(GlBackend::kRaycast)},
                    {90, 360}})
     ->Unit(benchmark::kMicrosecond);
 

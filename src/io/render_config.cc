@@ -45,10 +45,15 @@ void ReadCameraConfig(ConfigReader& camera, render::CameraParams* p, world::Robo
     camera.Read("grey_weights", &unused);
   }
   camera.Read("gain", &p->gain);
-  std::string gl = render::GlBackendName(p->gl);
-  camera.Read("gl", &gl);
-  camera.Require(render::ParseGlBackend(gl, &p->gl), "gl",
-                 "expected osmesa, egl or auto, got '" + gl + "'");
+  // `renderer` (osmesa, egl, raycast or auto); `gl` is its older name.
+  const char* renderer_key = camera.Has("renderer") ? "renderer" : "gl";
+  camera.Require(!(camera.Has("renderer") && camera.Has("gl")), "gl",
+                 "give camera.renderer or its older name camera.gl, not both");
+  std::string renderer = render::GlBackendName(p->gl);
+  camera.Read("gl", &renderer);
+  camera.Read("renderer", &renderer);
+  camera.Require(render::ParseGlBackend(renderer, &p->gl), renderer_key,
+                 "expected osmesa, egl, raycast or auto, got '" + renderer + "'");
   ConfigReader iris = camera.Child("iris");
   iris.Read("enabled", &p->iris);
   iris.Read("reference_integration_s", &p->reference_integration_s);

@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "render/gl_camera.h"
+#include "render/raycast_camera.h"
 
 namespace evoball::render {
 
@@ -14,6 +15,8 @@ bool RenderAvailable(GlBackend backend, std::string* why) {
       return OsMesaAvailable(why);
     case GlBackend::kEgl:
       return EglAvailable(why);
+    case GlBackend::kRaycast:
+      return true;
     case GlBackend::kAuto:
       break;
   }
@@ -28,6 +31,8 @@ const char* GlBackendName(GlBackend backend) noexcept {
       return "osmesa";
     case GlBackend::kEgl:
       return "egl";
+    case GlBackend::kRaycast:
+      return "raycast";
     case GlBackend::kAuto:
       break;
   }
@@ -35,7 +40,7 @@ const char* GlBackendName(GlBackend backend) noexcept {
 }
 
 bool ParseGlBackend(const std::string& text, GlBackend* backend) noexcept {
-  for (GlBackend b : {GlBackend::kAuto, GlBackend::kOsMesa, GlBackend::kEgl}) {
+  for (GlBackend b : {GlBackend::kAuto, GlBackend::kOsMesa, GlBackend::kEgl, GlBackend::kRaycast}) {
     if (text == GlBackendName(b)) {
       *backend = b;
       return true;
@@ -57,6 +62,8 @@ std::unique_ptr<LineCamera> MakeLineCamera(const CameraParams& camera,
       return MakeOsMesaCamera(camera, world, appearance);
     case GlBackend::kEgl:
       return MakeEglCamera(camera, world, appearance);
+    case GlBackend::kRaycast:
+      return MakeRaycastCamera(camera, world, appearance);
     case GlBackend::kAuto:
       break;
   }

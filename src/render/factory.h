@@ -1,6 +1,7 @@
 #pragma once
 /// @file Making line cameras. Two off-screen GL implementations draw the same images: OSMesa
-/// and EGL surfaceless (CameraParams::gl; auto = OSMesa when present, else EGL). Both libraries
+/// and EGL surfaceless (CameraParams::gl; auto = OSMesa when present, else EGL); a third
+/// renderer, the ray caster (raycast), computes the same scene without GL. Both GL libraries
 /// are loaded at run time (dlopen), so a machine without them gets a clear RenderUnavailable
 /// message rather than a loader failure, and every GL entry point comes from the loaded library
 /// (never from a libGL that would do nothing).
@@ -40,10 +41,10 @@ bool RenderAvailable(std::string* why = nullptr);
 /// True when a camera of the given kind can be made here; otherwise *why says what to install.
 bool RenderAvailable(GlBackend backend, std::string* why);
 
-/// The config spelling of a backend: "auto", "osmesa" or "egl".
+/// The config spelling of a backend: "auto", "osmesa", "egl" or "raycast".
 const char* GlBackendName(GlBackend backend) noexcept;
 
-/// Parses "auto", "osmesa" or "egl"; false for anything else.
+/// Parses "auto", "osmesa", "egl" or "raycast"; false for anything else.
 bool ParseGlBackend(const std::string& text, GlBackend* backend) noexcept;
 
 }  // namespace evoball::render

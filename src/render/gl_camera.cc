@@ -20,6 +20,7 @@
 #include "core/error.h"
 #include "render/camera_model.h"
 #include "render/factory.h"
+#include "render/view_camera.h"
 
 #ifndef GL_R32F
 #define GL_R32F 0x822E
@@ -128,13 +129,6 @@ constexpr int kCoverageRows = 64;
 // and a triangle 5 (3 triangles): a quad clipped as two triangles gives at most 18 vertices.
 constexpr int kClippedPerQuad = 18;
 
-// One view to draw: camera and ball.
-struct View {
-  CameraPlacement camera;
-  Vec2 ball{0.0, 0.0};
-  bool has_ball = false;
-};
-
 // A scene vertex in world coordinates with its attributes.
 struct SceneVertex {
   Vec3 p{0.0, 0.0, 0.0};    // m
@@ -180,18 +174,11 @@ int ClipPlane(const ClipVertex* in, int n, double sign, ClipVertex* out) noexcep
   return m;
 }
 
-class GlCamera final : public LineCamera {
+class GlCamera final : public ViewCamera {
  public:
   GlCamera(std::unique_ptr<GlContext> context, const GlApi& gl, const CameraParams& camera,
            const world::WorldParams& world, const SceneAppearance& appearance)
-      : context_(std::move(context)),
-        gl_(gl),
-        camera_(camera),
-        world_(world),
-        appearance_(appearance),
-        optics_(MakeOptics(camera, world.robot)),
-        prnu_(MakeResponseNonUniformity(camera, world.robot.camera_pixels)) {
-    max_views_ = camera_.max_subframes + 1;
+      : ViewCamera(camera, world, appearance), context_(std::move(context)), gl_(gl) {
     fbo_height_ = std::max(optics_.rows * max_views_, kCoverageRows);
     context_->Bind();
     const char* version = reinterpret_cast<const char*>(gl_.GetString(GL_VERSION));
@@ -204,8 +191,6 @@ class GlCamera final : public LineCamera {
     colour_.resize(static_cast<std::size_t>(optics_.columns) * fbo_height_);
     depth_.resize(colour_.size());
     column_sum_.resize(optics_.columns);
-    views_.resize(max_views_);
-    irradiance_.resize(optics_.pixels);
     // warm-up: the first frame compiles llvmpipe's shaders (~35 ms); later frames are fast.
     Frame frame;
     Rng rng(0);
@@ -223,38 +208,6 @@ class GlCamera final : public LineCamera {
   // No GL calls here: destroying the context frees its framebuffers and textures, and the
   // camera may be destroyed on a thread other than the one that used it (dataset workers).
   ~GlCamera() override = default;
-
-  void Render(const Pose2& robot, const Vec2* ball, const Lighting& lighting, Rng& rng,
-              Frame* out) noexcept override {
-    context_->Bind();
-    views_[0] = {PlaceCamera(world_.robot, robot), ball ? *ball : Vec2(0.0, 0.0), ball != nullptr};
-    RenderViews(1, lighting);
-    Finish(views_[0].camera, lighting, 1, rng, out);
-  }
-
-  void RenderMotion(std::span<const world::Substep> substeps, bool has_ball,
-                    const Lighting& lighting, Rng& rng, Frame* out) noexcept override {
-    EVOBALL_CHECK(!substeps.empty(), "RenderMotion needs at least one substep");
-    context_->Bind();
-    const world::Substep& end = substeps.back();
-    views_[0] = {PlaceCamera(world_.robot, end.robot), end.ball, has_ball};
-    RenderViews(1, lighting);
-    const CameraPlacement end_camera = views_[0].camera;
-    const double t_int = Exposure(end_camera, lighting);
-    const double t1 = end.t_s;
-    const double t0 = t1 - t_int;
-    const int n =
-        SubframeCount(camera_, MotionPixels(camera_, world_.robot, substeps, has_ball, t0, t1));
-    if (n > 1) {
-      for (int k = 0; k < n; ++k) {
-        const double t = t0 + t_int * (k + rng.Uniform()) / n;
-        views_[k] = {PlaceCamera(world_.robot, RobotAt(substeps, t)), BallAt(substeps, t),
-                     has_ball};
-      }
-      RenderViews(n, lighting);
-    }
-    Finish(end_camera, lighting, n, rng, out);
-  }
 
   void Coverage(const Pose2& robot, const Vec2* ball, SceneObject object, double half_height_deg,
                 std::vector<double>* out) noexcept override {
@@ -287,9 +240,10 @@ class GlCamera final : public LineCamera {
     }
   }
 
-  int full_pixels() const noexcept override { return optics_.pixels; }
-  const CameraParams& params() const noexcept override { return camera_; }
   const char* name() const noexcept override { return context_->name(); }
+
+ protected:
+  void BeginFrame() noexcept override { context_->Bind(); }
 
  private:
   void SetUpGl() {
@@ -622,7 +576,7 @@ class GlCamera final : public LineCamera {
 
   // Draws views_[0..n) into bands of rows, reads them back and sets irradiance_ to the mean
   // unit-light irradiance per pixel over the views.
-  void RenderViews(int n, const Lighting& lighting) noexcept {
+  void RenderViews(int n, const Lighting& lighting) noexcept override {
     const int rows = optics_.rows, cols = optics_.columns;
     const float bg = static_cast<float>(background_);
     gl_.ClearColor(bg, bg, bg, 1.0f);
@@ -683,39 +637,8 @@ class GlCamera final : public LineCamera {
     for (double& e : irradiance_) e /= n;
   }
 
-  // The iris's integration time for the current irradiance_, s.
-  double Exposure(const CameraPlacement& cam, const Lighting& lighting) noexcept {
-    double mean = 0.0;
-    for (double e : irradiance_) mean += e;
-    mean /= static_cast<double>(irradiance_.size());
-    light_sensor_ =
-        LightSensor(camera_, lighting, PatchFactor(lighting, cam.position.head<2>()), mean);
-    return IntegrationTime(camera_, light_sensor_);
-  }
-
-  void Finish(const CameraPlacement& end_camera, const Lighting& lighting, int subframes, Rng& rng,
-              Frame* out) noexcept {
-    double t_int = 0.0;
-    if (subframes == 1) {
-      t_int = Exposure(end_camera, lighting);
-    } else {
-      t_int = IntegrationTime(camera_, light_sensor_);
-    }
-    out->irradiance.assign(irradiance_.begin(), irradiance_.end());
-    ApplyResponse(camera_, lighting, prnu_, t_int, rng, out);
-    out->integration_s = t_int;
-    out->light_sensor = light_sensor_;
-    out->subframes = subframes;
-  }
-
   std::unique_ptr<GlContext> context_;
   const GlApi& gl_;
-  CameraParams camera_;
-  world::WorldParams world_;
-  SceneAppearance appearance_;
-  Optics optics_;
-  std::vector<double> prnu_;
-  int max_views_ = 1;
   std::vector<GLuint> fbos_;           // framebuffers of growing height
   std::vector<GLuint> renderbuffers_;  // colour and depth of each framebuffer
   std::vector<int> heights_;           // rows of each framebuffer
@@ -730,9 +653,6 @@ class GlCamera final : public LineCamera {
   double background_ = 0.0;
   std::vector<float> colour_, depth_;
   std::vector<double> column_sum_;
-  std::vector<View> views_;
-  std::vector<double> irradiance_;
-  double light_sensor_ = 1.0;
 };
 
 }  // namespace

@@ -54,11 +54,13 @@ struct Lighting {
   std::vector<ShadedPatch> patches;  ///< shaded regions (may be empty)
 };
 
-/// Which off-screen GL implementation renders the camera (config key `camera.gl`).
+/// Which renderer draws the camera (config key `camera.renderer`, or its older name
+/// `camera.gl`): one of the two off-screen GL implementations, or the ray caster.
 enum class GlBackend : std::uint8_t {
-  kAuto = 0,    ///< OSMesa when libOSMesa loads, else EGL surfaceless
-  kOsMesa = 1,  ///< OSMesa (libOSMesa.so.8; removed from Mesa 25.1)
-  kEgl = 2,     ///< EGL surfaceless (EGL_MESA_platform_surfaceless, libEGL.so.1 + libegl-mesa0)
+  kAuto = 0,     ///< OSMesa when libOSMesa loads, else EGL surfaceless
+  kOsMesa = 1,   ///< OSMesa (libOSMesa.so.8; removed from Mesa 25.1)
+  kEgl = 2,      ///< EGL surfaceless (EGL_MESA_platform_surfaceless, libEGL.so.1 + libegl-mesa0)
+  kRaycast = 3,  ///< analytic ray caster of the same scene and optics (no GL; docs/camera.md)
 };
 
 /// Sensor-side parameters (the optics' geometry is in world::RobotParams: camera_height_m,
@@ -92,7 +94,7 @@ struct CameraParams {
 
   int output_pixels = 64;  ///< 64, or the K213's sub-sampled 32 or 16 (every 2nd / 4th pixel)
 
-  GlBackend gl = GlBackend::kAuto;  ///< off-screen GL implementation (same images from either)
+  GlBackend gl = GlBackend::kAuto;  ///< renderer (the GL ones give the same images)
 };
 
 /// One image from the camera.
@@ -110,7 +112,7 @@ enum class SceneObject : std::uint8_t {
   kGoal = 1,  ///< the striped goal region alone
 };
 
-/// The rendered line camera. One instance per thread (it owns a GL context); never shared.
+/// The rendered line camera. One instance per thread (a GL one owns a GL context); never shared.
 class LineCamera {
  public:
   virtual ~LineCamera() = default;
@@ -135,7 +137,7 @@ class LineCamera {
   virtual int full_pixels() const noexcept = 0;
   /// The parameters this camera was made with.
   virtual const CameraParams& params() const noexcept = 0;
-  /// The implementation's name ("osmesa" or "egl").
+  /// The implementation's name ("osmesa", "egl" or "raycast").
   virtual const char* name() const noexcept = 0;
 };
 

@@ -96,6 +96,22 @@ TEST(RenderConfig, OutOfRangeNamesKeyAndLine) {
   EXPECT_EQ(e.line(), 3);
 }
 
+TEST(RenderConfig, RendererKeyPicksTheRayCasterAndGlIsItsOlderName) {
+  for (const char* key : {"renderer", "gl"}) {
+    ConfigReader root =
+        ConfigReader::FromString(std::string("camera:\n  ") + key + ": raycast\n", "cam.yaml");
+    ConfigReader camera = root.Child("camera");
+    render::CameraParams p;
+    world::RobotParams robot;
+    ReadCameraConfig(camera, &p, &robot);
+    EXPECT_EQ(p.gl, render::GlBackend::kRaycast) << key;
+  }
+  InputError e = CameraError("camera:\n  renderer: opengl\n");
+  EXPECT_EQ(e.key(), "camera.renderer");
+  e = CameraError("camera:\n  renderer: raycast\n  gl: osmesa\n");
+  EXPECT_EQ(e.key(), "camera.gl");
+}
+
 TEST(RenderConfig, UnknownKeysAreErrors) {
   InputError e = CameraError("camera:\n  fov_degs: 36\n");
   EXPECT_EQ(e.key(), "camera.fov_degs");

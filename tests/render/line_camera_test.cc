@@ -1,5 +1,6 @@
-// Known scenes through the line camera (issue 5, "Done when" 1), run against every GL backend
-// (OSMesa and EGL surfaceless; a backend this machine lacks is skipped with the reason).
+// Known scenes through the line camera (issue 5, "Done when" 1), run against every renderer
+// (OSMesa and EGL surfaceless, a backend this machine lacks skipped with the reason, and the ray
+// caster).
 
 #include "render/line_camera.h"
 
@@ -359,9 +360,11 @@ TEST_P(LineCameraTest, SameSeedSameBytesAndGoldenHash) {
     }
   }
   EXPECT_EQ(hash_one.value(), hash_two.value());
-  // pinned with Mesa 22.3.6 llvmpipe (Debian 12); another Mesa may round differently.
-  EXPECT_EQ(hash_one.value(), 0x345767b76cb45723ULL)
-      << "golden hash changed: 0x" << std::hex << hash_one.value();
+  // GL: pinned with Mesa 22.3.6 llvmpipe (Debian 12); another Mesa may round differently. The
+  // ray caster has its own (it agrees with GL to within a grey level or two, not bit for bit).
+  const std::uint64_t golden =
+      GetParam() == GlBackend::kRaycast ? 0x5c8543db5be44a3fULL : 0x345767b76cb45723ULL;
+  EXPECT_EQ(hash_one.value(), golden) << "golden hash changed: 0x" << std::hex << hash_one.value();
 }
 
 TEST_P(LineCameraTest, DifferentCameraSeedsDifferInNonUniformityOnly) {
@@ -409,7 +412,8 @@ TEST_P(LineCameraTest, CameraMadeAndUsedOnAWorkerThreadMatchesTheMainThread) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, LineCameraTest,
-                         ::testing::Values(GlBackend::kOsMesa, GlBackend::kEgl),
+                         ::testing::Values(GlBackend::kOsMesa, GlBackend::kEgl,
+                                           GlBackend::kRaycast),
                          [](const ::testing::TestParamInfo<GlBackend>& param) {
                            return std::string(GlBackendName(param.param));
                          });

@@ -102,7 +102,8 @@ TEST_P(VisibilityAgreement, RenderedExtentsMatchComputeViewOn1000Poses) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, VisibilityAgreement,
-                         ::testing::Values(GlBackend::kOsMesa, GlBackend::kEgl),
+                         ::testing::Values(GlBackend::kOsMesa, GlBackend::kEgl,
+                                           GlBackend::kRaycast),
                          [](const ::testing::TestParamInfo<GlBackend>& param) {
                            return std::string(GlBackendName(param.param));
                          });

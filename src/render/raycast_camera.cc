@@ -1,0 +1,389 @@
+// The ray-cast line camera. The GL camera point-samples its framebuffer: each rendered column's
+// centre direction at each row's centre elevation (a pinhole ray forward + tan_c right +
+// tan_r up). This camera casts exactly those rays. Inside the convex pitch a ray's horizontal
+// part leaves through one wall at a distance t (in units of the forward component, so t is also
+// the eye depth); the row's height there, camera_height + tan_r t, says floor (below 0), wall or
+// goal, or the room above the walls. Rows are uniform in tan, so the rows of each kind are index
+// ranges and a column's weighted sum comes from prefix sums of the row weights. The ball is the
+// GL camera's impostor: a disc on the plane of the sphere's tangent circle, cut by the same
+// 512 x 512 alpha texture (texel centres inside the circle) and shaded by the same per-vertex
+// colours of a 3 x 3 grid of quads, each split a-b-c / a-c-d, interpolated linearly on the plane
+// (perspective-correct, as the rasteriser does). With shaded patches each sample is scaled by the
+// patch factor at its hit point, as the GL camera does from its depth buffer.
+
+#include "render/raycast_camera.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "render/camera_model.h"
+#include "render/view_camera.h"
+
+namespace evoball::render {
+namespace {
+
+constexpr double kNear = 0.004;  // m, the GL camera's near plane
+constexpr int kBallGrid = 3;     // shading grid of the impostor (cells per side)
+constexpr int kBallSide = kBallGrid + 1;
+constexpr int kDiscTexels = 512;  // alpha texture of the impostor
+constexpr int kCoverageRows = 64;
+
+// A colour as the GL pipeline stores it (single precision).
+double AsFloat(double v) { return static_cast<double>(static_cast<float>(v)); }
+
+// The impostor of the ball for one view.
+struct Impostor {
+  bool visible = false;
+  Vec3 centre{0.0, 0.0, 0.0};                 // sphere centre
+  Vec3 axis{0.0, 0.0, 0.0};                   // unit, sphere centre to camera
+  Vec3 e1{0.0, 0.0, 0.0}, e2{0.0, 0.0, 0.0};  // the disc's axes
+  double inv_radius = 0.0;                    // 1 / disc radius
+  double q1 = 0.0, q2 = 0.0;                  // (camera - disc centre) . e1, e2
+  double k = 0.0;                             // (disc centre - camera) . axis
+  double reach2 = 0.0;  // squared distance (times a margin) within which a column plane meets it
+  std::array<double, kBallSide * kBallSide> grey{};  // vertex colours, row-major in v
+};
+
+class RaycastCamera final : public ViewCamera {
+ public:
+  RaycastCamera(const CameraParams& camera, const world::WorldParams& world,
+                const SceneAppearance& appearance, const Vec2& shift)
+      : ViewCamera(camera, world, appearance) {
+    const world::PitchParams& pitch = world_.pitch;
+    length_ = pitch.length_m;
+    width_ = pitch.width_m;
+    wall_h_ = pitch.wall_height_m;
+    goal_h_ = std::min(pitch.goal_height_m, wall_h_);
+    goal_lo_ = pitch.GoalCentre().y() - 0.5 * pitch.goal_width_m;
+    goal_hi_ = goal_lo_ + pitch.goal_width_m;
+    stripe_m_ = pitch.goal_stripe_m;
+    const double stripes = pitch.goal_width_m / pitch.goal_stripe_m;
+    n_stripes_ = static_cast<int>(std::ceil(stripes - 1e-9));
+    const double vertical = AsFloat(OverheadLight(appearance_, 0.0));
+    stripe_grey_.resize(static_cast<std::size_t>(n_stripes_));
+    for (int i = 0; i < n_stripes_; ++i) {
+      const bool black = (i % 2 == 0) == appearance_.goal_starts_black;
+      const double texel =
+          AsFloat(Grey(camera_, black ? appearance_.goal_black : appearance_.goal_blue));
+      stripe_grey_[i] = AsFloat(vertical * texel);
+    }
+    wall_grey_ = AsFloat(Grey(camera_, appearance_.wall) * OverheadLight(appearance_, 0.0));
+    floor_grey_ = AsFloat(Grey(camera_, appearance_.floor) * OverheadLight(appearance_, 1.0));
+    ball_grey_ = Grey(camera_, appearance_.ball);
+    background_ = AsFloat(Grey(camera_, appearance_.background));
+    rows_ = optics_.rows;
+    columns_ = optics_.columns;
+    prefix_.assign(static_cast<std::size_t>(rows_) + 1, 0.0);
+    for (int r = 0; r < rows_; ++r) prefix_[r + 1] = prefix_[r] + optics_.row_weight[r];
+    row_scale_ = 0.5 * rows_ / optics_.tan_half_v;
+    row_offset_ = 0.5 * (rows_ - 1) - shift.y();
+    column_tan_ = optics_.column_tan;
+    row_tan_ = optics_.row_tan;
+    if (shift.x() != 0.0 || shift.y() != 0.0) {
+      for (int c = 0; c < columns_; ++c)
+        column_tan_[c] = optics_.tan_half_h * (-1.0 + (2.0 * (c + shift.x()) + 1.0) / columns_);
+      for (int r = 0; r < rows_; ++r)
+        row_tan_[r] = optics_.tan_half_v * (-1.0 + (2.0 * (r + shift.y()) + 1.0) / rows_);
+    }
+    column_sum_.resize(static_cast<std::size_t>(columns_));
+  }
+
+  void Coverage(const Pose2& robot, const Vec2* ball, SceneObject object, double half_height_deg,
+                std::vector<double>* out) noexcept override {
+    out->assign(static_cast<std::size_t>(optics_.pixels), 0.0);
+    if (object == SceneObject::kBall && ball == nullptr) return;
+    const double tan_v = std::tan(DegToRad(std::clamp(half_height_deg, 0.1, 80.0)));
+    std::array<double, kCoverageRows> row_tan{};
+    for (int r = 0; r < kCoverageRows; ++r)
+      row_tan[r] = tan_v * (-1.0 + (2.0 * r + 1.0) / kCoverageRows);
+    const CameraPlacement cam = PlaceCamera(world_.robot, robot);
+    Impostor imp;
+    if (object == SceneObject::kBall) {
+      imp = MakeImpostor(cam, *ball, -1.0);
+      if (!imp.visible) return;
+    }
+    const double c = std::cos(cam.yaw), s = std::sin(cam.yaw);
+    const double cx = cam.position.x(), cy = cam.position.y(), ch = cam.position.z();
+    const int per_pixel = camera_.oversample;
+    for (int col = 0; col < columns_; ++col) {
+      const double tc = column_tan_[col];
+      const double dx = c + tc * s, dy = s - tc * c;
+      bool hit = false;
+      if (object == SceneObject::kGoal) {
+        const Exit e = ExitOf(cx, cy, dx, dy);
+        if (e.goal >= 0) {
+          for (int r = 0; r < kCoverageRows && !hit; ++r) {
+            const double z = ch + row_tan[r] * e.t;
+            hit = z >= 0.0 && z <= goal_h_;
+          }
+        }
+      } else if (ColumnMeetsBall(imp, cx, cy, dx, dy)) {
+        for (int r = 0; r < kCoverageRows && !hit; ++r) {
+          double unused = 0.0, grey = 0.0;
+          hit = BallSample(imp, dx, dy, row_tan[r], &unused, &grey);
+        }
+      }
+      if (hit) (*out)[optics_.column_pixel[col]] += 1.0 / per_pixel;
+    }
+  }
+
+  const char* name() const noexcept override { return "raycast"; }
+
+ protected:
+  void RenderViews(int n, const Lighting& lighting) noexcept override {
+    std::fill(irradiance_.begin(), irradiance_.end(), 0.0);
+    const bool shaded = !lighting.patches.empty();
+    for (int k = 0; k < n; ++k) {
+      const View& v = views_[k];
+      const Impostor imp =
+          v.has_ball ? MakeImpostor(v.camera, v.ball, optics_.tan_half_v) : Impostor{};
+      if (shaded) {
+        ShadedColumns(v.camera, imp, lighting);
+      } else {
+        PlainColumns(v.camera, imp);
+      }
+      for (int col = 0; col < columns_; ++col)
+        irradiance_[optics_.column_pixel[col]] += optics_.column_weight[col] * column_sum_[col];
+    }
+    if (n > 1) {
+      const double inv = 1.0 / n;
+      for (double& e : irradiance_) e *= inv;
+    }
+  }
+
+ private:
+  // Where a column's horizontal ray leaves the pitch: t (eye depth), and the goal stripe hit
+  // (-1 when the ray leaves elsewhere).
+  struct Exit {
+    double t = 0.0;
+    int goal = -1;
+  };
+
+  Exit ExitOf(double cx, double cy, double dx, double dy) const noexcept {
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    const double tx = dx > 0.0 ? (length_ - cx) / dx : dx < 0.0 ? -cx / dx : kInf;
+    const double ty = dy > 0.0 ? (width_ - cy) / dy : dy < 0.0 ? -cy / dy : kInf;
+    Exit e;
+    e.t = std::max(std::min(tx, ty), 1e-9);
+    if (dx > 0.0 && tx <= ty) {
+      const double y = cy + tx * dy;
+      if (y >= goal_lo_ && y <= goal_hi_)
+        e.goal =
+            std::clamp(static_cast<int>(std::floor((y - goal_lo_) / stripe_m_)), 0, n_stripes_ - 1);
+    }
+    return e;
+  }
+
+  // Rows whose tan is below tan_limit (a count in [0, rows]).
+  int RowsBelow(double tan_limit) const noexcept {
+    const double q = tan_limit * row_scale_ + row_offset_;
+    if (!(q > 0.0)) return 0;
+    if (q >= rows_) return rows_;
+    return static_cast<int>(std::ceil(q));
+  }
+
+  // The scene (without the ball) at a row of a column: the grey of its sample and its kind.
+  double SceneGrey(const Exit& e, int r, int below_floor, int below_goal,
+                   int below_top) const noexcept {
+    if (r < below_floor) return floor_grey_;
+    if (r >= below_top) return background_;
+    if (e.goal >= 0 && r < below_goal) return stripe_grey_[e.goal];
+    return wall_grey_;
+  }
+
+  // column_sum_ for one view without shaded patches.
+  void PlainColumns(const CameraPlacement& cam, const Impostor& imp) noexcept {
+    const double c = std::cos(cam.yaw), s = std::sin(cam.yaw);
+    const double cx = cam.position.x(), cy = cam.position.y(), ch = cam.position.z();
+    const double* w = prefix_.data();
+    for (int col = 0; col < columns_; ++col) {
+      const double tc = column_tan_[col];
+      const double dx = c + tc * s, dy = s - tc * c;
+      const Exit e = ExitOf(cx, cy, dx, dy);
+      const double inv_t = 1.0 / e.t;
+      const int kb = RowsBelow(-ch * inv_t);
+      const int kt = RowsBelow((wall_h_ - ch) * inv_t);
+      double sum = floor_grey_ * w[kb] + background_ * (1.0 - w[kt]);
+      int kg = kt;
+      if (e.goal >= 0) {
+        kg = goal_h_ < wall_h_ ? RowsBelow((goal_h_ - ch) * inv_t) : kt;
+        sum += stripe_grey_[e.goal] * (w[kg] - w[kb]) + wall_grey_ * (w[kt] - w[kg]);
+      } else {
+        sum += wall_grey_ * (w[kt] - w[kb]);
+      }
+      if (imp.visible && ColumnMeetsBall(imp, cx, cy, dx, dy)) {
+        for (int r = 0; r < rows_; ++r) {
+          double depth = 0.0, grey = 0.0;
+          if (BallSample(imp, dx, dy, row_tan_[r], &depth, &grey))
+            sum += optics_.row_weight[r] * (grey - SceneGrey(e, r, kb, kg, kt));
+        }
+      }
+      column_sum_[col] = sum;
+    }
+  }
+
+  // column_sum_ for one view with shaded patches: every sample scaled by the patch factor at
+  // its hit point (1 for the room above the walls).
+  void ShadedColumns(const CameraPlacement& cam, const Impostor& imp,
+                     const Lighting& lighting) noexcept {
+    const double c = std::cos(cam.yaw), s = std::sin(cam.yaw);
+    const Vec2 origin = cam.position.head<2>();
+    const double cx = origin.x(), cy = origin.y(), ch = cam.position.z();
+    for (int col = 0; col < columns_; ++col) {
+      const double tc = column_tan_[col];
+      const double dx = c + tc * s, dy = s - tc * c;
+      const Vec2 dir(dx, dy);
+      const Exit e = ExitOf(cx, cy, dx, dy);
+      const double inv_t = 1.0 / e.t;
+      const int kb = RowsBelow(-ch * inv_t);
+      const int kt = RowsBelow((wall_h_ - ch) * inv_t);
+      const int kg = e.goal >= 0 && goal_h_ < wall_h_ ? RowsBelow((goal_h_ - ch) * inv_t) : kt;
+      const double wall_factor = kt > kb ? PatchFactor(lighting, origin + e.t * dir) : 1.0;
+      const bool ball = imp.visible && ColumnMeetsBall(imp, cx, cy, dx, dy);
+      double sum = 0.0;
+      for (int r = 0; r < rows_; ++r) {
+        const double tr = row_tan_[r];
+        double depth = 0.0, grey = 0.0, f = 1.0;
+        if (ball && BallSample(imp, dx, dy, tr, &depth, &grey)) {
+          f = PatchFactor(lighting, origin + depth * dir);
+        } else {
+          grey = SceneGrey(e, r, kb, kg, kt);
+          if (r < kb) {
+            f = PatchFactor(lighting, origin + (ch / -tr) * dir);
+          } else if (r < kt) {
+            f = wall_factor;
+          }
+        }
+        sum += optics_.row_weight[r] * (f * grey);
+      }
+      column_sum_[col] = sum;
+    }
+  }
+
+  // The GL camera's ball impostor for a camera (invisible when culled; tan_v < 0: culled only
+  // behind the camera).
+  Impostor MakeImpostor(const CameraPlacement& cam, const Vec2& ball_xy,
+                        double tan_v) const noexcept {
+    Impostor imp;
+    const double r = world_.ball.radius_m;
+    const Vec3 centre(ball_xy.x(), ball_xy.y(), r);
+    const Vec3 to_cam = cam.position - centre;
+    const double d = to_cam.norm();
+    if (d <= r * 1.001) return imp;
+    const double radius_angle = std::asin(r / d);
+    const Vec3 forward(std::cos(cam.yaw), std::sin(cam.yaw), 0.0);
+    const Vec3 rel = centre - cam.position;
+    const double ahead = rel.dot(forward);
+    const double side = rel.dot(Vec3(-forward.y(), forward.x(), 0.0));
+    const double azimuth = std::atan2(side, ahead);
+    const double half_h = std::atan(optics_.tan_half_h);
+    if (std::abs(azimuth) - radius_angle > half_h + DegToRad(2.0)) return imp;
+    if (tan_v >= 0.0) {
+      const double elevation = std::atan2(rel.z(), std::hypot(rel.x(), rel.y()));
+      const double half_v = std::atan(tan_v);
+      if (elevation + radius_angle < -half_v - DegToRad(0.5)) return imp;
+      if (elevation - radius_angle > half_v + DegToRad(0.5)) return imp;
+    }
+    const Vec3 axis = to_cam / d;
+    Vec3 e1 = axis.cross(Vec3(0.0, 0.0, 1.0));
+    if (e1.norm() < 1e-6) e1 = axis.cross(Vec3(1.0, 0.0, 0.0));
+    e1.normalize();
+    const Vec3 e2 = axis.cross(e1);
+    const double k = r / d;
+    const Vec3 disc_centre = centre + (r * k) * axis;
+    const double disc_radius = r * std::sqrt(1.0 - k * k);
+    const double cap = std::acos(k);
+    for (int gj = 0; gj < kBallSide; ++gj) {
+      for (int gi = 0; gi < kBallSide; ++gi) {
+        const double u = -1.0 + 2.0 * gi / kBallGrid, v = -1.0 + 2.0 * gj / kBallGrid;
+        const double rho = std::min(1.0, std::hypot(u, v));
+        const double a = rho * cap;
+        const double inv = rho > 0.0 ? 1.0 / std::hypot(u, v) : 0.0;
+        const Vec3 nrm = std::cos(a) * axis + std::sin(a) * inv * (u * e1 + v * e2);
+        imp.grey[gj * kBallSide + gi] = AsFloat(ball_grey_ * OverheadLight(appearance_, nrm.z()));
+      }
+    }
+    imp.visible = true;
+    imp.centre = centre;
+    imp.axis = axis;
+    imp.e1 = e1;
+    imp.e2 = e2;
+    imp.inv_radius = 1.0 / disc_radius;
+    const Vec3 q = cam.position - disc_centre;
+    imp.q1 = q.dot(e1);
+    imp.q2 = q.dot(e2);
+    imp.k = -q.dot(axis);
+    // the alpha disc reaches past the tangent circle by at most a texel's half-diagonal, and the
+    // circle lies inside the sphere's silhouette cone: a column plane farther than r (with a
+    // margin) from the centre misses it.
+    const double reach = 1.01 * r;
+    imp.reach2 = reach * reach;
+    return imp;
+  }
+
+  // Whether the vertical plane of a column (horizontal direction dx, dy) passes near the ball.
+  static bool ColumnMeetsBall(const Impostor& imp, double cx, double cy, double dx,
+                              double dy) noexcept {
+    const double cross = (imp.centre.x() - cx) * dy - (imp.centre.y() - cy) * dx;
+    const double along = (imp.centre.x() - cx) * dx + (imp.centre.y() - cy) * dy;
+    return along > 0.0 && cross * cross <= imp.reach2 * (dx * dx + dy * dy);
+  }
+
+  // The impostor along the ray (dx, dy, tr) from the camera: false when the ray misses the disc
+  // (outside the quad, a clear texel, or nearer than the near plane); else its eye depth and grey.
+  static bool BallSample(const Impostor& imp, double dx, double dy, double tr, double* depth,
+                         double* grey) noexcept {
+    const double den = -(imp.axis.x() * dx + imp.axis.y() * dy + imp.axis.z() * tr);
+    if (!(den > 0.0)) return false;
+    const double s = -imp.k / den;
+    if (!(s >= kNear)) return false;
+    const double u =
+        (imp.q1 + s * (imp.e1.x() * dx + imp.e1.y() * dy + imp.e1.z() * tr)) * imp.inv_radius;
+    const double v =
+        (imp.q2 + s * (imp.e2.x() * dx + imp.e2.y() * dy + imp.e2.z() * tr)) * imp.inv_radius;
+    if (!(std::abs(u) <= 1.0 && std::abs(v) <= 1.0)) return false;
+    // nearest texel of the alpha disc: kept when its centre is inside the circle.
+    const int ti = std::min(static_cast<int>(0.5 * (u + 1.0) * kDiscTexels), kDiscTexels - 1);
+    const int tj = std::min(static_cast<int>(0.5 * (v + 1.0) * kDiscTexels), kDiscTexels - 1);
+    const double half = 0.5 * kDiscTexels;
+    const double x = ti + 0.5 - half, y = tj + 0.5 - half;
+    if (x * x + y * y > half * half) return false;
+    // shading: the grid cell and its triangle a-b-c (below the diagonal) or a-c-d.
+    const double gu = (u + 1.0) * (0.5 * kBallGrid), gv = (v + 1.0) * (0.5 * kBallGrid);
+    const int gi = std::min(static_cast<int>(gu), kBallGrid - 1);
+    const int gj = std::min(static_cast<int>(gv), kBallGrid - 1);
+    const double fu = gu - gi, fv = gv - gj;
+    const double* g = imp.grey.data() + gj * kBallSide + gi;
+    const double c00 = g[0], c10 = g[1], c01 = g[kBallSide], c11 = g[kBallSide + 1];
+    *grey = fu >= fv ? c00 + fu * (c10 - c00) + fv * (c11 - c10)
+                     : c00 + fu * (c11 - c01) + fv * (c01 - c00);
+    *depth = s;
+    return true;
+  }
+
+  double length_ = 0.0, width_ = 0.0, wall_h_ = 0.0, goal_h_ = 0.0;
+  double goal_lo_ = 0.0, goal_hi_ = 0.0, stripe_m_ = 0.0;
+  int n_stripes_ = 0;
+  std::vector<double> stripe_grey_;
+  double wall_grey_ = 0.0, floor_grey_ = 0.0, ball_grey_ = 0.0, background_ = 0.0;
+  int rows_ = 0, columns_ = 0;
+  std::vector<double> prefix_;  // prefix_[k]: weight of rows 0..k-1
+  double row_scale_ = 0.0, row_offset_ = 0.0;
+  std::vector<double> column_tan_, row_tan_;  // sample directions (optics_, shifted)
+  std::vector<double> column_sum_;
+};
+
+}  // namespace
+
+std::unique_ptr<LineCamera> MakeRaycastCamera(const CameraParams& camera,
+                                              const world::WorldParams& world,
+                                              const SceneAppearance& appearance,
+                                              const Vec2& sample_shift) {
+  return std::make_unique<RaycastCamera>(camera, world, appearance, sample_shift);
+}
+
+}  // namespace evoball::render

@@ -1,0 +1,73 @@
+#include "render/view_camera.h"
+
+#include "core/error.h"
+
+namespace evoball::render {
+
+ViewCamera::ViewCamera(const CameraParams& camera, const world::WorldParams& world,
+                       const SceneAppearance& appearance)
+    : camera_(camera),
+      world_(world),
+      appearance_(appearance),
+      optics_(MakeOptics(camera, world.robot)),
+      prnu_(MakeResponseNonUniformity(camera, world.robot.camera_pixels)),
+      max_views_(camera.max_subframes + 1),
+      views_(static_cast<std::size_t>(max_views_)),
+      irradiance_(static_cast<std::size_t>(optics_.pixels), 0.0) {}
+
+void ViewCamera::Render(const Pose2& robot, const Vec2* ball, const Lighting& lighting, Rng& rng,
+                        Frame* out) noexcept {
+  BeginFrame();
+  views_[0] = {PlaceCamera(world_.robot, robot), ball ? *ball : Vec2(0.0, 0.0), ball != nullptr};
+  RenderViews(1, lighting);
+  Finish(views_[0].camera, lighting, 1, rng, out);
+}
+
+void ViewCamera::RenderMotion(std::span<const world::Substep> substeps, bool has_ball,
+                              const Lighting& lighting, Rng& rng, Frame* out) noexcept {
+  EVOBALL_CHECK(!substeps.empty(), "RenderMotion needs at least one substep");
+  BeginFrame();
+  const world::Substep& end = substeps.back();
+  views_[0] = {PlaceCamera(world_.robot, end.robot), end.ball, has_ball};
+  RenderViews(1, lighting);
+  const CameraPlacement end_camera = views_[0].camera;
+  const double t_int = Exposure(end_camera, lighting);
+  const double t1 = end.t_s;
+  const double t0 = t1 - t_int;
+  const int n =
+      SubframeCount(camera_, MotionPixels(camera_, world_.robot, substeps, has_ball, t0, t1));
+  if (n > 1) {
+    for (int k = 0; k < n; ++k) {
+      const double t = t0 + t_int * (k + rng.Uniform()) / n;
+      views_[k] = {PlaceCamera(world_.robot, RobotAt(substeps, t)), BallAt(substeps, t), has_ball};
+    }
+    RenderViews(n, lighting);
+  }
+  Finish(end_camera, lighting, n, rng, out);
+}
+
+double ViewCamera::Exposure(const CameraPlacement& cam, const Lighting& lighting) noexcept {
+  double mean = 0.0;
+  for (double e : irradiance_) mean += e;
+  mean /= static_cast<double>(irradiance_.size());
+  light_sensor_ =
+      LightSensor(camera_, lighting, PatchFactor(lighting, cam.position.head<2>()), mean);
+  return IntegrationTime(camera_, light_sensor_);
+}
+
+void ViewCamera::Finish(const CameraPlacement& end_camera, const Lighting& lighting, int subframes,
+                        Rng& rng, Frame* out) noexcept {
+  double t_int = 0.0;
+  if (subframes == 1) {
+    t_int = Exposure(end_camera, lighting);
+  } else {
+    t_int = IntegrationTime(camera_, light_sensor_);
+  }
+  out->irradiance.assign(irradiance_.begin(), irradiance_.end());
+  ApplyResponse(camera_, lighting, prnu_, t_int, rng, out);
+  out->integration_s = t_int;
+  out->light_sensor = light_sensor_;
+  out->subframes = subframes;
+}
+
+}  // namespace evoball::render

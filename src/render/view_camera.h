@@ -1,0 +1,62 @@
+#pragma once
+/// @file Internal to render/: the part of a line camera that every renderer shares. A renderer
+/// turns views (a camera placement and the ball) into unit-light irradiance per pixel; this base
+/// class turns that into frames: the iris's exposure from a first view at the read-out pose, the
+/// sub-frame times of a motion-blurred frame, and the sensor response (camera_model.h).
+
+#include <span>
+#include <vector>
+
+#include "render/camera_model.h"
+#include "render/line_camera.h"
+#include "world/params.h"
+
+namespace evoball::render {
+
+/// One view to render: where the camera is and where the ball is.
+struct View {
+  CameraPlacement camera;  ///< camera placement
+  Vec2 ball{0.0, 0.0};     ///< ball centre on the floor plane, m
+  bool has_ball = false;   ///< whether the ball is in the scene
+};
+
+/// A line camera that renders views; Render and RenderMotion are implemented once here.
+class ViewCamera : public LineCamera {
+ public:
+  void Render(const Pose2& robot, const Vec2* ball, const Lighting& lighting, Rng& rng,
+              Frame* out) noexcept final;
+  void RenderMotion(std::span<const world::Substep> substeps, bool has_ball,
+                    const Lighting& lighting, Rng& rng, Frame* out) noexcept final;
+  int full_pixels() const noexcept final { return optics_.pixels; }
+  const CameraParams& params() const noexcept final { return camera_; }
+
+ protected:
+  /// Validated parameters; sizes the views and the irradiance.
+  ViewCamera(const CameraParams& camera, const world::WorldParams& world,
+             const SceneAppearance& appearance);
+
+  /// Called before each frame (a GL camera makes its context current).
+  virtual void BeginFrame() noexcept {}
+  /// Sets irradiance_ to the mean unit-light irradiance per pixel over views_[0..n).
+  virtual void RenderViews(int n, const Lighting& lighting) noexcept = 0;
+
+  CameraParams camera_;             ///< sensor parameters
+  world::WorldParams world_;        ///< the scene's geometry and the optics
+  SceneAppearance appearance_;      ///< reflectances and light
+  Optics optics_;                   ///< sample grid and weights
+  std::vector<double> prnu_;        ///< per-pixel gain factors
+  int max_views_ = 1;               ///< views a frame may have (max_subframes + 1)
+  std::vector<View> views_;         ///< views of the current frame
+  std::vector<double> irradiance_;  ///< per-pixel unit-light irradiance from RenderViews
+
+ private:
+  // The iris's integration time for the current irradiance_, s (sets light_sensor_).
+  double Exposure(const CameraPlacement& cam, const Lighting& lighting) noexcept;
+  // Applies the response for the frame and fills out.
+  void Finish(const CameraPlacement& end_camera, const Lighting& lighting, int subframes, Rng& rng,
+              Frame* out) noexcept;
+
+  double light_sensor_ = 1.0;
+};
+
+}  // namespace evoball::render
