@@ -254,7 +254,9 @@ void ApplyResponse(const CameraParams& camera, const Lighting& lighting,
   for (int p = 0; p < full; ++p) {
     double v = scale * out->irradiance[p] * prnu[p];
     if (camera.noise_sd > 0.0) v += camera.noise_sd * rng.Normal();
-    grey[p] = static_cast<std::uint8_t>(std::clamp(std::nearbyint(v), 0.0, 255.0));
+    // round half to even (as std::nearbyint in the default mode, without its libm call)
+    constexpr double kRound = 0x1.8p52;
+    grey[p] = static_cast<std::uint8_t>((std::clamp(v, 0.0, 255.0) + kRound) - kRound);
   }
   const int n = camera.output_pixels;
   out->pixels.resize(static_cast<std::size_t>(n));

@@ -17,7 +17,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
 #include <vector>
 
 #include "render/camera_model.h"
@@ -34,6 +33,17 @@ constexpr int kCoverageRows = 64;
 
 // A colour as the GL pipeline stores it (single precision).
 double AsFloat(double v) { return static_cast<double>(static_cast<float>(v)); }
+
+// A camera's placement with what every column's ray needs.
+struct Eye {
+  double c = 1.0, s = 0.0;           // cos and sin of the yaw
+  double x = 0.0, y = 0.0, z = 0.0;  // optical centre, m
+  // reciprocal distances to the walls x = length, x = 0, y = width, y = 0 (1/m)
+  double inv_east = 0.0, inv_west = 0.0, inv_north = 0.0, inv_south = 0.0;
+};
+
+// Truncation of a non-negative value below 2^31 (a cvttsd2si, not a libm call).
+int Trunc(double v) { return static_cast<int>(v); }
 
 // The impostor of the ball for one view.
 struct Impostor {
@@ -60,7 +70,7 @@ class RaycastCamera final : public ViewCamera {
     goal_h_ = std::min(pitch.goal_height_m, wall_h_);
     goal_lo_ = pitch.GoalCentre().y() - 0.5 * pitch.goal_width_m;
     goal_hi_ = goal_lo_ + pitch.goal_width_m;
-    stripe_m_ = pitch.goal_stripe_m;
+    inv_stripe_ = 1.0 / pitch.goal_stripe_m;
     const double stripes = pitch.goal_width_m / pitch.goal_stripe_m;
     n_stripes_ = static_cast<int>(std::ceil(stripes - 1e-9));
     const double vertical = AsFloat(OverheadLight(appearance_, 0.0));
@@ -106,15 +116,16 @@ class RaycastCamera final : public ViewCamera {
       imp = MakeImpostor(cam, *ball, -1.0);
       if (!imp.visible) return;
     }
-    const double c = std::cos(cam.yaw), s = std::sin(cam.yaw);
-    const double cx = cam.position.x(), cy = cam.position.y(), ch = cam.position.z();
+    const Eye eye = EyeOf(cam);
+    const double cx = eye.x, cy = eye.y, ch = eye.z;
     const int per_pixel = camera_.oversample;
     for (int col = 0; col < columns_; ++col) {
       const double tc = column_tan_[col];
-      const double dx = c + tc * s, dy = s - tc * c;
+      const double dx = eye.c + tc * eye.s, dy = eye.s - tc * eye.c;
       bool hit = false;
       if (object == SceneObject::kGoal) {
-        const Exit e = ExitOf(cx, cy, dx, dy);
+        double inv_t = 0.0;
+        const Exit e = ExitOf(eye, dx, dy, &inv_t);
         if (e.goal >= 0) {
           for (int r = 0; r < kCoverageRows && !hit; ++r) {
             const double z = ch + row_tan[r] * e.t;
@@ -163,17 +174,32 @@ class RaycastCamera final : public ViewCamera {
     int goal = -1;
   };
 
-  Exit ExitOf(double cx, double cy, double dx, double dy) const noexcept {
-    constexpr double kInf = std::numeric_limits<double>::infinity();
-    const double tx = dx > 0.0 ? (length_ - cx) / dx : dx < 0.0 ? -cx / dx : kInf;
-    const double ty = dy > 0.0 ? (width_ - cy) / dy : dy < 0.0 ? -cy / dy : kInf;
+  Eye EyeOf(const CameraPlacement& cam) const noexcept {
+    Eye e;
+    e.c = std::cos(cam.yaw);
+    e.s = std::sin(cam.yaw);
+    e.x = cam.position.x();
+    e.y = cam.position.y();
+    e.z = cam.position.z();
+    constexpr double kMin = 1e-9;
+    e.inv_east = 1.0 / std::max(length_ - e.x, kMin);
+    e.inv_west = 1.0 / std::max(e.x, kMin);
+    e.inv_north = 1.0 / std::max(width_ - e.y, kMin);
+    e.inv_south = 1.0 / std::max(e.y, kMin);
+    return e;
+  }
+
+  // Where the horizontal ray (dx, dy) from the eye leaves the pitch; *inv_t is 1 / t.
+  Exit ExitOf(const Eye& eye, double dx, double dy, double* inv_t) const noexcept {
+    const double ax = dx > 0.0 ? dx * eye.inv_east : -dx * eye.inv_west;  // 1 / t to x walls
+    const double ay = dy > 0.0 ? dy * eye.inv_north : -dy * eye.inv_south;
     Exit e;
-    e.t = std::max(std::min(tx, ty), 1e-9);
-    if (dx > 0.0 && tx <= ty) {
-      const double y = cy + tx * dy;
+    *inv_t = std::max(std::max(ax, ay), 1e-12);
+    e.t = 1.0 / *inv_t;
+    if (dx > 0.0 && ax >= ay) {
+      const double y = eye.y + e.t * dy;
       if (y >= goal_lo_ && y <= goal_hi_)
-        e.goal =
-            std::clamp(static_cast<int>(std::floor((y - goal_lo_) / stripe_m_)), 0, n_stripes_ - 1);
+        e.goal = std::min(Trunc((y - goal_lo_) * inv_stripe_), n_stripes_ - 1);
     }
     return e;
   }
@@ -183,28 +209,27 @@ class RaycastCamera final : public ViewCamera {
     const double q = tan_limit * row_scale_ + row_offset_;
     if (!(q > 0.0)) return 0;
     if (q >= rows_) return rows_;
-    return static_cast<int>(std::ceil(q));
+    const int i = Trunc(q);
+    return i + (q > i ? 1 : 0);
   }
 
   // The scene (without the ball) at a row of a column: the grey of its sample and its kind.
   double SceneGrey(const Exit& e, int r, int below_floor, int below_goal,
                    int below_top) const noexcept {
-    if (r < below_floor) return floor_grey_;
-    if (r >= below_top) return background_;
-    if (e.goal >= 0 && r < below_goal) return stripe_grey_[e.goal];
-    return wall_grey_;
+    const double wall = e.goal >= 0 && r < below_goal ? stripe_grey_[e.goal] : wall_grey_;
+    return r < below_floor ? floor_grey_ : r >= below_top ? background_ : wall;
   }
 
   // column_sum_ for one view without shaded patches.
   void PlainColumns(const CameraPlacement& cam, const Impostor& imp) noexcept {
-    const double c = std::cos(cam.yaw), s = std::sin(cam.yaw);
-    const double cx = cam.position.x(), cy = cam.position.y(), ch = cam.position.z();
+    const Eye eye = EyeOf(cam);
+    const double cx = eye.x, cy = eye.y, ch = eye.z;
     const double* w = prefix_.data();
     for (int col = 0; col < columns_; ++col) {
       const double tc = column_tan_[col];
-      const double dx = c + tc * s, dy = s - tc * c;
-      const Exit e = ExitOf(cx, cy, dx, dy);
-      const double inv_t = 1.0 / e.t;
+      const double dx = eye.c + tc * eye.s, dy = eye.s - tc * eye.c;
+      double inv_t = 0.0;
+      const Exit e = ExitOf(eye, dx, dy, &inv_t);
       const int kb = RowsBelow(-ch * inv_t);
       const int kt = RowsBelow((wall_h_ - ch) * inv_t);
       double sum = floor_grey_ * w[kb] + background_ * (1.0 - w[kt]);
@@ -230,15 +255,15 @@ class RaycastCamera final : public ViewCamera {
   // its hit point (1 for the room above the walls).
   void ShadedColumns(const CameraPlacement& cam, const Impostor& imp,
                      const Lighting& lighting) noexcept {
-    const double c = std::cos(cam.yaw), s = std::sin(cam.yaw);
+    const Eye eye = EyeOf(cam);
     const Vec2 origin = cam.position.head<2>();
-    const double cx = origin.x(), cy = origin.y(), ch = cam.position.z();
+    const double cx = eye.x, cy = eye.y, ch = eye.z;
     for (int col = 0; col < columns_; ++col) {
       const double tc = column_tan_[col];
-      const double dx = c + tc * s, dy = s - tc * c;
+      const double dx = eye.c + tc * eye.s, dy = eye.s - tc * eye.c;
       const Vec2 dir(dx, dy);
-      const Exit e = ExitOf(cx, cy, dx, dy);
-      const double inv_t = 1.0 / e.t;
+      double inv_t = 0.0;
+      const Exit e = ExitOf(eye, dx, dy, &inv_t);
       const int kb = RowsBelow(-ch * inv_t);
       const int kt = RowsBelow((wall_h_ - ch) * inv_t);
       const int kg = e.goal >= 0 && goal_h_ < wall_h_ ? RowsBelow((goal_h_ - ch) * inv_t) : kt;
@@ -297,14 +322,21 @@ class RaycastCamera final : public ViewCamera {
     const Vec3 disc_centre = centre + (r * k) * axis;
     const double disc_radius = r * std::sqrt(1.0 - k * k);
     const double cap = std::acos(k);
+    // shade with the normal of the sphere point seen at each grid vertex (polar angle linear in
+    // the radius, clamped at the rim). On the 3 x 3 grid the radii take two values (the four
+    // inner vertices, and the rest at or beyond the rim): two sines and cosines serve all 16.
+    static_assert(kBallGrid == 3);
+    const double inner = std::hypot(1.0 / kBallGrid, 1.0 / kBallGrid);
+    const double cos_in = std::cos(inner * cap), sin_in = std::sin(inner * cap);
+    const double cos_rim = std::cos(cap), sin_rim = std::sin(cap);
     for (int gj = 0; gj < kBallSide; ++gj) {
       for (int gi = 0; gi < kBallSide; ++gi) {
         const double u = -1.0 + 2.0 * gi / kBallGrid, v = -1.0 + 2.0 * gj / kBallGrid;
-        const double rho = std::min(1.0, std::hypot(u, v));
-        const double a = rho * cap;
-        const double inv = rho > 0.0 ? 1.0 / std::hypot(u, v) : 0.0;
-        const Vec3 nrm = std::cos(a) * axis + std::sin(a) * inv * (u * e1 + v * e2);
-        imp.grey[gj * kBallSide + gi] = AsFloat(ball_grey_ * OverheadLight(appearance_, nrm.z()));
+        const double len = std::hypot(u, v);
+        const bool rim = len >= 1.0;
+        const double ca = rim ? cos_rim : cos_in, sa = rim ? sin_rim : sin_in;
+        const double nz = ca * axis.z() + sa / len * (u * e1.z() + v * e2.z());
+        imp.grey[gj * kBallSide + gi] = AsFloat(ball_grey_ * OverheadLight(appearance_, nz));
       }
     }
     imp.visible = true;
@@ -346,27 +378,32 @@ class RaycastCamera final : public ViewCamera {
     const double v =
         (imp.q2 + s * (imp.e2.x() * dx + imp.e2.y() * dy + imp.e2.z() * tr)) * imp.inv_radius;
     if (!(std::abs(u) <= 1.0 && std::abs(v) <= 1.0)) return false;
-    // nearest texel of the alpha disc: kept when its centre is inside the circle.
-    const int ti = std::min(static_cast<int>(0.5 * (u + 1.0) * kDiscTexels), kDiscTexels - 1);
-    const int tj = std::min(static_cast<int>(0.5 * (v + 1.0) * kDiscTexels), kDiscTexels - 1);
-    const double half = 0.5 * kDiscTexels;
-    const double x = ti + 0.5 - half, y = tj + 0.5 - half;
-    if (x * x + y * y > half * half) return false;
-    // shading: the grid cell and its triangle a-b-c (below the diagonal) or a-c-d.
+    // nearest texel of the alpha disc: kept when its centre is inside the circle (surely so well
+    // inside it: a texel's centre is within 1/362 of the radius from any of its points).
+    constexpr double kSure = (1.0 - 1.0 / 128.0) * (1.0 - 1.0 / 128.0);
+    if (u * u + v * v > kSure) {
+      const int ti = std::min(Trunc(0.5 * (u + 1.0) * kDiscTexels), kDiscTexels - 1);
+      const int tj = std::min(Trunc(0.5 * (v + 1.0) * kDiscTexels), kDiscTexels - 1);
+      constexpr double kHalf = 0.5 * kDiscTexels;
+      const double x = ti + 0.5 - kHalf, y = tj + 0.5 - kHalf;
+      if (x * x + y * y > kHalf * kHalf) return false;
+    }
+    // shading: the grid cell and its triangle a-b-c (below the diagonal) or a-c-d; both are
+    // c00 + |fu - fv| (c10 or c01 - c00) + min(fu, fv) (c11 - c00).
     const double gu = (u + 1.0) * (0.5 * kBallGrid), gv = (v + 1.0) * (0.5 * kBallGrid);
-    const int gi = std::min(static_cast<int>(gu), kBallGrid - 1);
-    const int gj = std::min(static_cast<int>(gv), kBallGrid - 1);
+    const int gi = std::min(Trunc(gu), kBallGrid - 1);
+    const int gj = std::min(Trunc(gv), kBallGrid - 1);
     const double fu = gu - gi, fv = gv - gj;
     const double* g = imp.grey.data() + gj * kBallSide + gi;
-    const double c00 = g[0], c10 = g[1], c01 = g[kBallSide], c11 = g[kBallSide + 1];
-    *grey = fu >= fv ? c00 + fu * (c10 - c00) + fv * (c11 - c10)
-                     : c00 + fu * (c11 - c01) + fv * (c01 - c00);
+    const double c00 = g[0], c11 = g[kBallSide + 1];
+    const double side = fu >= fv ? g[1] : g[kBallSide];
+    *grey = c00 + std::abs(fu - fv) * (side - c00) + std::min(fu, fv) * (c11 - c00);
     *depth = s;
     return true;
   }
 
   double length_ = 0.0, width_ = 0.0, wall_h_ = 0.0, goal_h_ = 0.0;
-  double goal_lo_ = 0.0, goal_hi_ = 0.0, stripe_m_ = 0.0;
+  double goal_lo_ = 0.0, goal_hi_ = 0.0, inv_stripe_ = 0.0;
   int n_stripes_ = 0;
   std::vector<double> stripe_grey_;
   double wall_grey_ = 0.0, floor_grey_ = 0.0, ball_grey_ = 0.0, background_ = 0.0;
