@@ -1,9 +1,10 @@
-// `evoball bench render`: line-camera frame costs on one core (issue 5, "Done when" 3):
-// microseconds per 64-pixel frame still and while spinning (motion blur), and images per second
-// for dataset-style rendering (random pose, ball and light each frame). Each figure is the median
-// of --repetitions runs; wall and CPU time are both given (CPU time is steadier on a shared
-// machine). LP_NUM_THREADS=0 is set unless already given. --gl picks the backend (osmesa, egl,
-// auto, or all: every backend available here, one after the other).
+// `evoball bench render`: line-camera frame costs on one core: microseconds per 64-pixel frame
+// still and while spinning (motion blur), and images per second for dataset-style rendering
+// (random pose, ball and light each frame). Each figure is the median of --repetitions runs;
+// wall and CPU time are both given (CPU time is steadier on a shared machine). LP_NUM_THREADS=0
+// is set unless already given. --gl picks the renderer (osmesa, egl, raycast, auto, or all: every
+// renderer available here, one after the other, then a side-by-side table of frames per CPU
+// second with the ratios to OSMesa). The ray caster runs --raycast-factor times as many frames.
 
 #include <fmt/core.h>
 
@@ -28,6 +29,7 @@ struct BenchRenderOptions {
   int repetitions = 5;
   double spin_dps = 360.0;
   std::string gl = "all";
+  int raycast_factor = 50;
 };
 
 double Seconds(clockid_t clock) {
@@ -55,8 +57,14 @@ Timing Measure(int frames, int repetitions, F&& frame) {
   return {wall[wall.size() / 2], cpu[cpu.size() / 2]};
 }
 
+struct Result {
+  std::string name;
+  Timing still, blur, dataset;
+  int subframes = 1;
+};
+
 // Benchmarks one camera; returns false (after a message) when it cannot be made.
-bool RunOne(const BenchRenderOptions& o, render::GlBackend backend) {
+bool RunOne(const BenchRenderOptions& o, render::GlBackend backend, Result* result) {
   const world::WorldParams world;
   render::CameraParams params;
   params.gl = backend;
@@ -69,19 +77,21 @@ bool RunOne(const BenchRenderOptions& o, render::GlBackend backend) {
   }
   render::Frame f;
   Rng rng(1);
+  const int frames =
+      backend == render::GlBackend::kRaycast ? o.frames * o.raycast_factor : o.frames;
   const Pose2 robot{0.3, 0.35, 0.0};
   const Vec2 ball(0.55, 0.38);
   const render::Lighting light;
   const Timing still =
-      Measure(o.frames, o.repetitions, [&](int) { cam->Render(robot, &ball, light, rng, &f); });
+      Measure(frames, o.repetitions, [&](int) { cam->Render(robot, &ball, light, rng, &f); });
   const auto substeps =
       render::SpinSubsteps(robot, ball, o.spin_dps, world.robot.control_step_s, 21);
-  const int blur_frames = std::max(1, o.frames / 10);
+  const int blur_frames = std::max(1, frames / 10);
   const Timing blur = Measure(blur_frames, o.repetitions,
                               [&](int) { cam->RenderMotion(substeps, true, light, rng, &f); });
   const int subframes = f.subframes;
   render::Lighting random_light;
-  const Timing dataset = Measure(o.frames, o.repetitions, [&](int) {
+  const Timing dataset = Measure(frames, o.repetitions, [&](int) {
     const Pose2 p{rng.Uniform(0.05, 0.75), rng.Uniform(0.05, 0.65), rng.Uniform(-kPi, kPi)};
     const Vec2 b(rng.Uniform(0.05, 0.75), rng.Uniform(0.05, 0.65));
     random_light.level = rng.Uniform(0.5, 1.5);
@@ -90,8 +100,11 @@ bool RunOne(const BenchRenderOptions& o, render::GlBackend backend) {
     cam->Render(p, &b, random_light, rng, &f);
   });
   const char* threads = std::getenv("LP_NUM_THREADS");
-  fmt::print("evoball bench render: {} camera, {} pixels, LP_NUM_THREADS={}, medians of {}\n",
-             cam->name(), cam->full_pixels(), threads ? threads : "(unset)", o.repetitions);
+  fmt::print(
+      "evoball bench render: {} camera, {} pixels, LP_NUM_THREADS={}, medians of {} "
+      "({} still, {} blurred frames each)\n",
+      cam->name(), cam->full_pixels(), threads ? threads : "(unset)", o.repetitions, frames,
+      blur_frames);
   fmt::print("{:<34} {:>10} {:>10}\n", "", "wall us", "cpu us");
   fmt::print("{:<34} {:>10.1f} {:>10.1f}   (target <= 30)\n", "still frame", still.wall_us,
              still.cpu_us);
@@ -101,30 +114,60 @@ bool RunOne(const BenchRenderOptions& o, render::GlBackend backend) {
   fmt::print("{:<34} {:>10.1f} {:>10.1f}   = {:.0f} images/s wall, {:.0f} per cpu-s\n",
              "dataset frame (random)", dataset.wall_us, dataset.cpu_us, 1e6 / dataset.wall_us,
              1e6 / dataset.cpu_us);
+  *result = {cam->name(), still, blur, dataset, subframes};
   return true;
+}
+
+// The side-by-side table: frames per CPU second (and per wall second) and the ratio to OSMesa.
+void PrintTable(const std::vector<Result>& results) {
+  const Result* osmesa = nullptr;
+  for (const Result& r : results)
+    if (r.name == "osmesa") osmesa = &r;
+  fmt::print("\n{:<9} {:>16} {:>16} {:>10} {:>10} {:>12}\n", "renderer", "still frames/s",
+             "blurred frames/s", "still x", "blurred x", "sub-frames");
+  fmt::print("{:<9} {:>16} {:>16} {:>10} {:>10}\n", "", "cpu (wall)", "cpu (wall)", "osmesa",
+             "osmesa");
+  for (const Result& r : results) {
+    const std::string still =
+        fmt::format("{:.0f} ({:.0f})", 1e6 / r.still.cpu_us, 1e6 / r.still.wall_us);
+    const std::string blur =
+        fmt::format("{:.0f} ({:.0f})", 1e6 / r.blur.cpu_us, 1e6 / r.blur.wall_us);
+    std::string still_x = "-", blur_x = "-";
+    if (osmesa != nullptr) {
+      still_x = fmt::format("{:.1f}", osmesa->still.cpu_us / r.still.cpu_us);
+      blur_x = fmt::format("{:.1f}", osmesa->blur.cpu_us / r.blur.cpu_us);
+    }
+    fmt::print("{:<9} {:>16} {:>16} {:>10} {:>10} {:>12}\n", r.name, still, blur, still_x, blur_x,
+               r.subframes);
+  }
 }
 
 int Run(const BenchRenderOptions& o) {
   if (o.frames < 1) throw InputError("", 0, "--frames", "must be at least 1");
   if (o.repetitions < 1) throw InputError("", 0, "--repetitions", "must be at least 1");
+  if (o.raycast_factor < 1) throw InputError("", 0, "--raycast-factor", "must be at least 1");
   setenv("LP_NUM_THREADS", "0", 0);
   if (o.gl == "all") {
-    int made = 0;
-    for (render::GlBackend b : {render::GlBackend::kOsMesa, render::GlBackend::kEgl}) {
+    std::vector<Result> results;
+    for (render::GlBackend b :
+         {render::GlBackend::kOsMesa, render::GlBackend::kEgl, render::GlBackend::kRaycast}) {
       std::string why;
       if (!render::RenderAvailable(b, &why)) {
         fmt::print("evoball bench render: {} skipped: {}\n", render::GlBackendName(b), why);
         continue;
       }
-      made += RunOne(o, b) ? 1 : 0;
+      Result r;
+      if (RunOne(o, b, &r)) results.push_back(r);
     }
-    if (made == 0) std::fprintf(stderr, "evoball: error: no off-screen GL backend works here\n");
-    return made > 0 ? 0 : 2;
+    PrintTable(results);
+    return 0;
   }
   render::GlBackend backend = render::GlBackend::kAuto;
   if (!render::ParseGlBackend(o.gl, &backend))
-    throw InputError("", 0, "--gl", "expected osmesa, egl, auto or all, got '" + o.gl + "'");
-  return RunOne(o, backend) ? 0 : 2;
+    throw InputError("", 0, "--gl",
+                     "expected osmesa, egl, raycast, auto or all, got '" + o.gl + "'");
+  Result r;
+  return RunOne(o, backend, &r) ? 0 : 2;
 }
 
 EVOBALL_REGISTER_COMMAND(910, [](CLI::App& app, int* exit_status) {
@@ -134,7 +177,10 @@ EVOBALL_REGISTER_COMMAND(910, [](CLI::App& app, int* exit_status) {
   sub->add_option("--frames", o->frames, "still frames per repetition (blurred: a tenth)");
   sub->add_option("--repetitions", o->repetitions, "repetitions (the median is reported)");
   sub->add_option("--spin-dps", o->spin_dps, "spin rate for the blurred frames, degrees/s");
-  sub->add_option("--gl", o->gl, "GL backend: osmesa, egl, auto or all (each available one)");
+  sub->add_option("--gl", o->gl,
+                  "renderer: osmesa, egl, raycast, auto or all (each available one, then a table)");
+  sub->add_option("--raycast-factor", o->raycast_factor,
+                  "the ray caster runs this many times more frames (it is that much faster)");
   sub->final_callback([o, exit_status] { *exit_status = Run(*o); });
 });
 

@@ -34,6 +34,12 @@ constexpr int kCoverageRows = 64;
 // A colour as the GL pipeline stores it (single precision).
 double AsFloat(double v) { return static_cast<double>(static_cast<float>(v)); }
 
+// A column's horizontal direction against the impostor's axes: the axis component, and the
+// e1 and e2 components in disc radii.
+struct BallColumn {
+  double axis = 0.0, u = 0.0, v = 0.0;
+};
+
 // A camera's placement with what every column's ray needs.
 struct Eye {
   double c = 1.0, s = 0.0;           // cos and sin of the yaw
@@ -52,7 +58,8 @@ struct Impostor {
   Vec3 axis{0.0, 0.0, 0.0};                   // unit, sphere centre to camera
   Vec3 e1{0.0, 0.0, 0.0}, e2{0.0, 0.0, 0.0};  // the disc's axes
   double inv_radius = 0.0;                    // 1 / disc radius
-  double q1 = 0.0, q2 = 0.0;                  // (camera - disc centre) . e1, e2
+  double u0 = 0.0, v0 = 0.0;                  // (camera - disc centre) . e1, e2 in disc radii
+  double du = 0.0, dv = 0.0;                  // e1.z, e2.z in disc radii
   double k = 0.0;                             // (disc centre - camera) . axis
   double reach2 = 0.0;  // squared distance (times a margin) within which a column plane meets it
   std::array<double, kBallSide * kBallSide> grey{};  // vertex colours, row-major in v
@@ -128,14 +135,15 @@ class RaycastCamera final : public ViewCamera {
         const Exit e = ExitOf(eye, dx, dy, &inv_t);
         if (e.goal >= 0) {
           for (int r = 0; r < kCoverageRows && !hit; ++r) {
-            const double z = ch + row_tan[r] * e.t;
+            const double z = ch + row_tan[r] / inv_t;
             hit = z >= 0.0 && z <= goal_h_;
           }
         }
       } else if (ColumnMeetsBall(imp, cx, cy, dx, dy)) {
+        const BallColumn bc = BallColumnOf(imp, dx, dy);
         for (int r = 0; r < kCoverageRows && !hit; ++r) {
           double unused = 0.0, grey = 0.0;
-          hit = BallSample(imp, dx, dy, row_tan[r], &unused, &grey);
+          hit = BallSample(imp, bc, row_tan[r], &unused, &grey);
         }
       }
       if (hit) (*out)[optics_.column_pixel[col]] += 1.0 / per_pixel;
@@ -160,17 +168,14 @@ class RaycastCamera final : public ViewCamera {
       for (int col = 0; col < columns_; ++col)
         irradiance_[optics_.column_pixel[col]] += optics_.column_weight[col] * column_sum_[col];
     }
-    if (n > 1) {
-      const double inv = 1.0 / n;
-      for (double& e : irradiance_) e *= inv;
-    }
+    if (n > 1)
+      for (double& e : irradiance_) e /= n;
   }
 
  private:
-  // Where a column's horizontal ray leaves the pitch: t (eye depth), and the goal stripe hit
-  // (-1 when the ray leaves elsewhere).
+  // Where a column's horizontal ray leaves the pitch: the goal stripe hit (-1 when the ray
+  // leaves elsewhere); its depth t comes as 1 / t.
   struct Exit {
-    double t = 0.0;
     int goal = -1;
   };
 
@@ -195,9 +200,8 @@ class RaycastCamera final : public ViewCamera {
     const double ay = dy > 0.0 ? dy * eye.inv_north : -dy * eye.inv_south;
     Exit e;
     *inv_t = std::max(std::max(ax, ay), 1e-12);
-    e.t = 1.0 / *inv_t;
     if (dx > 0.0 && ax >= ay) {
-      const double y = eye.y + e.t * dy;
+      const double y = eye.y + dy / ax;
       if (y >= goal_lo_ && y <= goal_hi_)
         e.goal = std::min(Trunc((y - goal_lo_) * inv_stripe_), n_stripes_ - 1);
     }
@@ -241,9 +245,10 @@ class RaycastCamera final : public ViewCamera {
         sum += wall_grey_ * (w[kt] - w[kb]);
       }
       if (imp.visible && ColumnMeetsBall(imp, cx, cy, dx, dy)) {
+        const BallColumn bc = BallColumnOf(imp, dx, dy);
         for (int r = 0; r < rows_; ++r) {
           double depth = 0.0, grey = 0.0;
-          if (BallSample(imp, dx, dy, row_tan_[r], &depth, &grey))
+          if (BallSample(imp, bc, row_tan_[r], &depth, &grey))
             sum += optics_.row_weight[r] * (grey - SceneGrey(e, r, kb, kg, kt));
         }
       }
@@ -267,13 +272,14 @@ class RaycastCamera final : public ViewCamera {
       const int kb = RowsBelow(-ch * inv_t);
       const int kt = RowsBelow((wall_h_ - ch) * inv_t);
       const int kg = e.goal >= 0 && goal_h_ < wall_h_ ? RowsBelow((goal_h_ - ch) * inv_t) : kt;
-      const double wall_factor = kt > kb ? PatchFactor(lighting, origin + e.t * dir) : 1.0;
+      const double wall_factor = kt > kb ? PatchFactor(lighting, origin + dir / inv_t) : 1.0;
       const bool ball = imp.visible && ColumnMeetsBall(imp, cx, cy, dx, dy);
+      const BallColumn bc = ball ? BallColumnOf(imp, dx, dy) : BallColumn{};
       double sum = 0.0;
       for (int r = 0; r < rows_; ++r) {
         const double tr = row_tan_[r];
         double depth = 0.0, grey = 0.0, f = 1.0;
-        if (ball && BallSample(imp, dx, dy, tr, &depth, &grey)) {
+        if (ball && BallSample(imp, bc, tr, &depth, &grey)) {
           f = PatchFactor(lighting, origin + depth * dir);
         } else {
           grey = SceneGrey(e, r, kb, kg, kt);
@@ -346,8 +352,10 @@ class RaycastCamera final : public ViewCamera {
     imp.e2 = e2;
     imp.inv_radius = 1.0 / disc_radius;
     const Vec3 q = cam.position - disc_centre;
-    imp.q1 = q.dot(e1);
-    imp.q2 = q.dot(e2);
+    imp.u0 = q.dot(e1) * imp.inv_radius;
+    imp.v0 = q.dot(e2) * imp.inv_radius;
+    imp.du = e1.z() * imp.inv_radius;
+    imp.dv = e2.z() * imp.inv_radius;
     imp.k = -q.dot(axis);
     // the alpha disc reaches past the tangent circle by at most a texel's half-diagonal, and the
     // circle lies inside the sphere's silhouette cone: a column plane farther than r (with a
@@ -367,16 +375,20 @@ class RaycastCamera final : public ViewCamera {
 
   // The impostor along the ray (dx, dy, tr) from the camera: false when the ray misses the disc
   // (outside the quad, a clear texel, or nearer than the near plane); else its eye depth and grey.
-  static bool BallSample(const Impostor& imp, double dx, double dy, double tr, double* depth,
+  static BallColumn BallColumnOf(const Impostor& imp, double dx, double dy) noexcept {
+    return {imp.axis.x() * dx + imp.axis.y() * dy,
+            (imp.e1.x() * dx + imp.e1.y() * dy) * imp.inv_radius,
+            (imp.e2.x() * dx + imp.e2.y() * dy) * imp.inv_radius};
+  }
+
+  static bool BallSample(const Impostor& imp, const BallColumn& col, double tr, double* depth,
                          double* grey) noexcept {
-    const double den = -(imp.axis.x() * dx + imp.axis.y() * dy + imp.axis.z() * tr);
+    const double den = -(col.axis + imp.axis.z() * tr);
     if (!(den > 0.0)) return false;
     const double s = -imp.k / den;
     if (!(s >= kNear)) return false;
-    const double u =
-        (imp.q1 + s * (imp.e1.x() * dx + imp.e1.y() * dy + imp.e1.z() * tr)) * imp.inv_radius;
-    const double v =
-        (imp.q2 + s * (imp.e2.x() * dx + imp.e2.y() * dy + imp.e2.z() * tr)) * imp.inv_radius;
+    const double u = imp.u0 + s * (col.u + imp.du * tr);
+    const double v = imp.v0 + s * (col.v + imp.dv * tr);
     if (!(std::abs(u) <= 1.0 && std::abs(v) <= 1.0)) return false;
     // nearest texel of the alpha disc: kept when its centre is inside the circle (surely so well
     // inside it: a texel's centre is within 1/362 of the radius from any of its points).

@@ -110,7 +110,8 @@ TEST(RaycastAgreement, MatchesOsMesaOn10000PosesAndTheTrainedSensorsReadTheSame)
 
   Rng poses(20261218);
   long pixels = 0, within_2 = 0, within_8 = 0, unexplained = 0;
-  int same_sensors = 0, same_sensor[3] = {0, 0, 0}, blurred = 0, same_subframes = 0;
+  int frames_beyond_8 = 0, same_sensors = 0, same_sensor[3] = {0, 0, 0}, blurred = 0,
+      same_subframes = 0;
   std::vector<Worst> worst;
   Frame a, b, c;
   for (int i = 0; i < kFrames; ++i) {
@@ -142,6 +143,7 @@ TEST(RaycastAgreement, MatchesOsMesaOn10000PosesAndTheTrainedSensorsReadTheSame)
       w.max_diff = std::max(w.max_diff, d);
     }
     if (w.max_diff > 8) {
+      ++frames_beyond_8;
       // which of the pixels beyond 8 does a sub-snap shift of the samples not explain?
       std::vector<bool> explained(a.pixels.size(), false);
       for (const auto& cam : shifted) {
@@ -193,11 +195,12 @@ TEST(RaycastAgreement, MatchesOsMesaOn10000PosesAndTheTrainedSensorsReadTheSame)
   const double share_sensors = static_cast<double>(same_sensors) / kFrames;
   std::printf(
       "raycast vs osmesa, %d frames (%d blurred, %d with the same sub-frame count): %.5f of "
-      "pixels within 2 grey levels, %ld beyond 8 (%ld of them not within a 1/256-pixel shift of "
+      "pixels within 2 grey levels, %ld beyond 8 in %d frames (%ld of them not within a "
+      "1/256-pixel shift of "
       "the samples); trained sensors the same on %.4f of frames "
       "(ball detector %.4f, goal detector %.4f, ball position %.4f)\n",
-      kFrames, blurred, same_subframes, share_2, beyond_8, unexplained, share_sensors,
-      same_sensor[0] / double(kFrames), same_sensor[1] / double(kFrames),
+      kFrames, blurred, same_subframes, share_2, beyond_8, frames_beyond_8, unexplained,
+      share_sensors, same_sensor[0] / double(kFrames), same_sensor[1] / double(kFrames),
       same_sensor[2] / double(kFrames));
   const bool ok = share_2 >= 0.999 && beyond_8 * 5000 <= pixels && share_sensors >= 0.995;
   const std::size_t shown =
