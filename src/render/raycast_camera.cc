@@ -1,0 +1,438 @@
+// The ray-cast line camera. The GL camera point-samples its framebuffer: each rendered column's
+// centre direction at each row's centre elevation (a pinhole ray forward + tan_c right +
+// tan_r up). This camera casts exactly those rays. Inside the convex pitch a ray's horizontal
+// part leaves through one wall at a distance t (in units of the forward component, so t is also
+// the eye depth); the row's height there, camera_height + tan_r t, says floor (below 0), wall or
+// goal, or the room above the walls. Rows are uniform in tan, so the rows of each kind are index
+// ranges and a column's weighted sum comes from prefix sums of the row weights. The ball is the
+// GL camera's impostor: a disc on the plane of the sphere's tangent circle, cut by the same
+// 512 x 512 alpha texture (texel centres inside the circle) and shaded by the same per-vertex
+// colours of a 3 x 3 grid of quads, each split a-b-c / a-c-d, interpolated linearly on the plane
+// (perspective-correct, as the rasteriser does). With shaded patches each sample is scaled by the
+// patch factor at its hit point, as the GL camera does from its depth buffer.
+
+#include "render/raycast_camera.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "render/camera_model.h"
+#include "render/view_camera.h"
+
+namespace evoball::render {
+namespace {
+
+constexpr double kNear = 0.004;  // m, the GL camera's near plane
+constexpr int kBallGrid = 3;     // shading grid of the impostor (cells per side)
+constexpr int kBallSide = kBallGrid + 1;
+constexpr int kDiscTexels = 512;  // alpha texture of the impostor
+constexpr int kCoverageRows = 64;
+
+// A colour as the GL pipeline stores it (single precision).
+double AsFloat(double v) { return static_cast<double>(static_cast<float>(v)); }
+
+// A column's horizontal direction against the impostor's axes: the axis component, and the
+// e1 and e2 components in disc radii.
+struct BallColumn {
+  double axis = 0.0, u = 0.0, v = 0.0;
+};
+
+// A camera's placement with what every column's ray needs.
+struct Eye {
+  double c = 1.0, s = 0.0;           // cos and sin of the yaw
+  double x = 0.0, y = 0.0, z = 0.0;  // optical centre, m
+  // reciprocal distances to the walls x = length, x = 0, y = width, y = 0 (1/m)
+  double inv_east = 0.0, inv_west = 0.0, inv_north = 0.0, inv_south = 0.0;
+};
+
+// Truncation of a non-negative value below 2^31 (a cvttsd2si, not a libm call).
+int Trunc(double v) { return static_cast<int>(v); }
+
+// The impostor of the ball for one view.
+struct Impostor {
+  bool visible = false;
+  Vec3 centre{0.0, 0.0, 0.0};                 // sphere centre
+  Vec3 axis{0.0, 0.0, 0.0};                   // unit, sphere centre to camera
+  Vec3 e1{0.0, 0.0, 0.0}, e2{0.0, 0.0, 0.0};  // the disc's axes
+  double inv_radius = 0.0;                    // 1 / disc radius
+  double u0 = 0.0, v0 = 0.0;                  // (camera - disc centre) . e1, e2 in disc radii
+  double du = 0.0, dv = 0.0;                  // e1.z, e2.z in disc radii
+  double k = 0.0;                             // (disc centre - camera) . axis
+  double reach2 = 0.0;  // squared distance (times a margin) within which a column plane meets it
+  std::array<double, kBallSide * kBallSide> grey{};  // vertex colours, row-major in v
+};
+
+class RaycastCamera final : public ViewCamera {
+ public:
+  RaycastCamera(const CameraParams& camera, const world::WorldParams& world,
+                const SceneAppearance& appearance, const Vec2& shift)
+      : ViewCamera(camera, world, appearance) {
+    const world::PitchParams& pitch = world_.pitch;
+    length_ = pitch.length_m;
+    width_ = pitch.width_m;
+    wall_h_ = pitch.wall_height_m;
+    goal_h_ = std::min(pitch.goal_height_m, wall_h_);
+    goal_lo_ = pitch.GoalCentre().y() - 0.5 * pitch.goal_width_m;
+    goal_hi_ = goal_lo_ + pitch.goal_width_m;
+    inv_stripe_ = 1.0 / pitch.goal_stripe_m;
+    const double stripes = pitch.goal_width_m / pitch.goal_stripe_m;
+    n_stripes_ = static_cast<int>(std::ceil(stripes - 1e-9));
+    const double vertical = AsFloat(OverheadLight(appearance_, 0.0));
+    stripe_grey_.resize(static_cast<std::size_t>(n_stripes_));
+    for (int i = 0; i < n_stripes_; ++i) {
+      const bool black = (i % 2 == 0) == appearance_.goal_starts_black;
+      const double texel =
+          AsFloat(Grey(camera_, black ? appearance_.goal_black : appearance_.goal_blue));
+      stripe_grey_[i] = AsFloat(vertical * texel);
+    }
+    wall_grey_ = AsFloat(Grey(camera_, appearance_.wall) * OverheadLight(appearance_, 0.0));
+    floor_grey_ = AsFloat(Grey(camera_, appearance_.floor) * OverheadLight(appearance_, 1.0));
+    ball_grey_ = Grey(camera_, appearance_.ball);
+    background_ = AsFloat(Grey(camera_, appearance_.background));
+    rows_ = optics_.rows;
+    columns_ = optics_.columns;
+    prefix_.assign(static_cast<std::size_t>(rows_) + 1, 0.0);
+    for (int r = 0; r < rows_; ++r) prefix_[r + 1] = prefix_[r] + optics_.row_weight[r];
+    row_scale_ = 0.5 * rows_ / optics_.tan_half_v;
+    row_offset_ = 0.5 * (rows_ - 1) - shift.y();
+    column_tan_ = optics_.column_tan;
+    row_tan_ = optics_.row_tan;
+    if (shift.x() != 0.0 || shift.y() != 0.0) {
+      for (int c = 0; c < columns_; ++c)
+        column_tan_[c] = optics_.tan_half_h * (-1.0 + (2.0 * (c + shift.x()) + 1.0) / columns_);
+      for (int r = 0; r < rows_; ++r)
+        row_tan_[r] = optics_.tan_half_v * (-1.0 + (2.0 * (r + shift.y()) + 1.0) / rows_);
+    }
+    column_sum_.resize(static_cast<std::size_t>(columns_));
+  }
+
+  void Coverage(const Pose2& robot, const Vec2* ball, SceneObject object, double half_height_deg,
+                std::vector<double>* out) noexcept override {
+    out->assign(static_cast<std::size_t>(optics_.pixels), 0.0);
+    if (object == SceneObject::kBall && ball == nullptr) return;
+    const double tan_v = std::tan(DegToRad(std::clamp(half_height_deg, 0.1, 80.0)));
+    std::array<double, kCoverageRows> row_tan{};
+    for (int r = 0; r < kCoverageRows; ++r)
+      row_tan[r] = tan_v * (-1.0 + (2.0 * r + 1.0) / kCoverageRows);
+    const CameraPlacement cam = PlaceCamera(world_.robot, robot);
+    Impostor imp;
+    if (object == SceneObject::kBall) {
+      imp = MakeImpostor(cam, *ball, -1.0);
+      if (!imp.visible) return;
+    }
+    const Eye eye = EyeOf(cam);
+    const double cx = eye.x, cy = eye.y, ch = eye.z;
+    const int per_pixel = camera_.oversample;
+    for (int col = 0; col < columns_; ++col) {
+      const double tc = column_tan_[col];
+      const double dx = eye.c + tc * eye.s, dy = eye.s - tc * eye.c;
+      bool hit = false;
+      if (object == SceneObject::kGoal) {
+        double inv_t = 0.0;
+        const Exit e = ExitOf(eye, dx, dy, &inv_t);
+        if (e.goal >= 0) {
+          for (int r = 0; r < kCoverageRows && !hit; ++r) {
+            const double z = ch + row_tan[r] / inv_t;
+            hit = z >= 0.0 && z <= goal_h_;
+          }
+        }
+      } else if (ColumnMeetsBall(imp, cx, cy, dx, dy)) {
+        const BallColumn bc = BallColumnOf(imp, dx, dy);
+        for (int r = 0; r < kCoverageRows && !hit; ++r) {
+          double unused = 0.0, grey = 0.0;
+          hit = BallSample(imp, bc, row_tan[r], &unused, &grey);
+        }
+      }
+      if (hit) (*out)[optics_.column_pixel[col]] += 1.0 / per_pixel;
+    }
+  }
+
+  const char* name() const noexcept override { return "raycast"; }
+
+ protected:
+  void RenderViews(int n, const Lighting& lighting) noexcept override {
+    std::fill(irradiance_.begin(), irradiance_.end(), 0.0);
+    const bool shaded = !lighting.patches.empty();
+    for (int k = 0; k < n; ++k) {
+      const View& v = views_[k];
+      const Impostor imp =
+          v.has_ball ? MakeImpostor(v.camera, v.ball, optics_.tan_half_v) : Impostor{};
+      if (shaded) {
+        ShadedColumns(v.camera, imp, lighting);
+      } else {
+        PlainColumns(v.camera, imp);
+      }
+      for (int col = 0; col < columns_; ++col)
+        irradiance_[optics_.column_pixel[col]] += optics_.column_weight[col] * column_sum_[col];
+    }
+    if (n > 1)
+      for (double& e : irradiance_) e /= n;
+  }
+
+ private:
+  // Where a column's horizontal ray leaves the pitch: the goal stripe hit (-1 when the ray
+  // leaves elsewhere); its depth t comes as 1 / t.
+  struct Exit {
+    int goal = -1;
+  };
+
+  Eye EyeOf(const CameraPlacement& cam) const noexcept {
+    Eye e;
+    e.c = std::cos(cam.yaw);
+    e.s = std::sin(cam.yaw);
+    e.x = cam.position.x();
+    e.y = cam.position.y();
+    e.z = cam.position.z();
+    constexpr double kMin = 1e-9;
+    e.inv_east = 1.0 / std::max(length_ - e.x, kMin);
+    e.inv_west = 1.0 / std::max(e.x, kMin);
+    e.inv_north = 1.0 / std::max(width_ - e.y, kMin);
+    e.inv_south = 1.0 / std::max(e.y, kMin);
+    return e;
+  }
+
+  // Where the horizontal ray (dx, dy) from the eye leaves the pitch; *inv_t is 1 / t.
+  Exit ExitOf(const Eye& eye, double dx, double dy, double* inv_t) const noexcept {
+    const double ax = dx > 0.0 ? dx * eye.inv_east : -dx * eye.inv_west;  // 1 / t to x walls
+    const double ay = dy > 0.0 ? dy * eye.inv_north : -dy * eye.inv_south;
+    Exit e;
+    *inv_t = std::max(std::max(ax, ay), 1e-12);
+    if (dx > 0.0 && ax >= ay) {
+      const double y = eye.y + dy / ax;
+      if (y >= goal_lo_ && y <= goal_hi_)
+        e.goal = std::min(Trunc((y - goal_lo_) * inv_stripe_), n_stripes_ - 1);
+    }
+    return e;
+  }
+
+  // Rows whose tan is below tan_limit (a count in [0, rows]).
+  int RowsBelow(double tan_limit) const noexcept {
+    const double q = tan_limit * row_scale_ + row_offset_;
+    if (!(q > 0.0)) return 0;
+    if (q >= rows_) return rows_;
+    const int i = Trunc(q);
+    return i + (q > i ? 1 : 0);
+  }
+
+  // The scene (without the ball) at a row of a column: the grey of its sample and its kind.
+  double SceneGrey(const Exit& e, int r, int below_floor, int below_goal,
+                   int below_top) const noexcept {
+    const double wall = e.goal >= 0 && r < below_goal ? stripe_grey_[e.goal] : wall_grey_;
+    return r < below_floor ? floor_grey_ : r >= below_top ? background_ : wall;
+  }
+
+  // column_sum_ for one view without shaded patches.
+  void PlainColumns(const CameraPlacement& cam, const Impostor& imp) noexcept {
+    const Eye eye = EyeOf(cam);
+    const double cx = eye.x, cy = eye.y, ch = eye.z;
+    const double* w = prefix_.data();
+    for (int col = 0; col < columns_; ++col) {
+      const double tc = column_tan_[col];
+      const double dx = eye.c + tc * eye.s, dy = eye.s - tc * eye.c;
+      double inv_t = 0.0;
+      const Exit e = ExitOf(eye, dx, dy, &inv_t);
+      const int kb = RowsBelow(-ch * inv_t);
+      const int kt = RowsBelow((wall_h_ - ch) * inv_t);
+      double sum = floor_grey_ * w[kb] + background_ * (1.0 - w[kt]);
+      int kg = kt;
+      if (e.goal >= 0) {
+        kg = goal_h_ < wall_h_ ? RowsBelow((goal_h_ - ch) * inv_t) : kt;
+        sum += stripe_grey_[e.goal] * (w[kg] - w[kb]) + wall_grey_ * (w[kt] - w[kg]);
+      } else {
+        sum += wall_grey_ * (w[kt] - w[kb]);
+      }
+      if (imp.visible && ColumnMeetsBall(imp, cx, cy, dx, dy)) {
+        const BallColumn bc = BallColumnOf(imp, dx, dy);
+        for (int r = 0; r < rows_; ++r) {
+          double depth = 0.0, grey = 0.0;
+          if (BallSample(imp, bc, row_tan_[r], &depth, &grey))
+            sum += optics_.row_weight[r] * (grey - SceneGrey(e, r, kb, kg, kt));
+        }
+      }
+      column_sum_[col] = sum;
+    }
+  }
+
+  // column_sum_ for one view with shaded patches: every sample scaled by the patch factor at
+  // its hit point (1 for the room above the walls).
+  void ShadedColumns(const CameraPlacement& cam, const Impostor& imp,
+                     const Lighting& lighting) noexcept {
+    const Eye eye = EyeOf(cam);
+    const Vec2 origin = cam.position.head<2>();
+    const double cx = eye.x, cy = eye.y, ch = eye.z;
+    for (int col = 0; col < columns_; ++col) {
+      const double tc = column_tan_[col];
+      const double dx = eye.c + tc * eye.s, dy = eye.s - tc * eye.c;
+      const Vec2 dir(dx, dy);
+      double inv_t = 0.0;
+      const Exit e = ExitOf(eye, dx, dy, &inv_t);
+      const int kb = RowsBelow(-ch * inv_t);
+      const int kt = RowsBelow((wall_h_ - ch) * inv_t);
+      const int kg = e.goal >= 0 && goal_h_ < wall_h_ ? RowsBelow((goal_h_ - ch) * inv_t) : kt;
+      const double wall_factor = kt > kb ? PatchFactor(lighting, origin + dir / inv_t) : 1.0;
+      const bool ball = imp.visible && ColumnMeetsBall(imp, cx, cy, dx, dy);
+      const BallColumn bc = ball ? BallColumnOf(imp, dx, dy) : BallColumn{};
+      double sum = 0.0;
+      for (int r = 0; r < rows_; ++r) {
+        const double tr = row_tan_[r];
+        double depth = 0.0, grey = 0.0, f = 1.0;
+        if (ball && BallSample(imp, bc, tr, &depth, &grey)) {
+          f = PatchFactor(lighting, origin + depth * dir);
+        } else {
+          grey = SceneGrey(e, r, kb, kg, kt);
+          if (r < kb) {
+            f = PatchFactor(lighting, origin + (ch / -tr) * dir);
+          } else if (r < kt) {
+            f = wall_factor;
+          }
+        }
+        sum += optics_.row_weight[r] * (f * grey);
+      }
+      column_sum_[col] = sum;
+    }
+  }
+
+  // The GL camera's ball impostor for a camera (invisible when culled; tan_v < 0: culled only
+  // behind the camera).
+  Impostor MakeImpostor(const CameraPlacement& cam, const Vec2& ball_xy,
+                        double tan_v) const noexcept {
+    Impostor imp;
+    const double r = world_.ball.radius_m;
+    const Vec3 centre(ball_xy.x(), ball_xy.y(), r);
+    const Vec3 to_cam = cam.position - centre;
+    const double d = to_cam.norm();
+    if (d <= r * 1.001) return imp;
+    const double radius_angle = std::asin(r / d);
+    const Vec3 forward(std::cos(cam.yaw), std::sin(cam.yaw), 0.0);
+    const Vec3 rel = centre - cam.position;
+    const double ahead = rel.dot(forward);
+    const double side = rel.dot(Vec3(-forward.y(), forward.x(), 0.0));
+    const double azimuth = std::atan2(side, ahead);
+    const double half_h = std::atan(optics_.tan_half_h);
+    if (std::abs(azimuth) - radius_angle > half_h + DegToRad(2.0)) return imp;
+    if (tan_v >= 0.0) {
+      const double elevation = std::atan2(rel.z(), std::hypot(rel.x(), rel.y()));
+      const double half_v = std::atan(tan_v);
+      if (elevation + radius_angle < -half_v - DegToRad(0.5)) return imp;
+      if (elevation - radius_angle > half_v + DegToRad(0.5)) return imp;
+    }
+    const Vec3 axis = to_cam / d;
+    Vec3 e1 = axis.cross(Vec3(0.0, 0.0, 1.0));
+    if (e1.norm() < 1e-6) e1 = axis.cross(Vec3(1.0, 0.0, 0.0));
+    e1.normalize();
+    const Vec3 e2 = axis.cross(e1);
+    const double k = r / d;
+    const Vec3 disc_centre = centre + (r * k) * axis;
+    const double disc_radius = r * std::sqrt(1.0 - k * k);
+    const double cap = std::acos(k);
+    // shade with the normal of the sphere point seen at each grid vertex (polar angle linear in
+    // the radius, clamped at the rim). On the 3 x 3 grid the radii take two values (the four
+    // inner vertices, and the rest at or beyond the rim): two sines and cosines serve all 16.
+    static_assert(kBallGrid == 3);
+    const double inner = std::hypot(1.0 / kBallGrid, 1.0 / kBallGrid);
+    const double cos_in = std::cos(inner * cap), sin_in = std::sin(inner * cap);
+    const double cos_rim = std::cos(cap), sin_rim = std::sin(cap);
+    for (int gj = 0; gj < kBallSide; ++gj) {
+      for (int gi = 0; gi < kBallSide; ++gi) {
+        const double u = -1.0 + 2.0 * gi / kBallGrid, v = -1.0 + 2.0 * gj / kBallGrid;
+        const double len = std::hypot(u, v);
+        const bool rim = len >= 1.0;
+        const double ca = rim ? cos_rim : cos_in, sa = rim ? sin_rim : sin_in;
+        const double nz = ca * axis.z() + sa / len * (u * e1.z() + v * e2.z());
+        imp.grey[gj * kBallSide + gi] = AsFloat(ball_grey_ * OverheadLight(appearance_, nz));
+      }
+    }
+    imp.visible = true;
+    imp.centre = centre;
+    imp.axis = axis;
+    imp.e1 = e1;
+    imp.e2 = e2;
+    imp.inv_radius = 1.0 / disc_radius;
+    const Vec3 q = cam.position - disc_centre;
+    imp.u0 = q.dot(e1) * imp.inv_radius;
+    imp.v0 = q.dot(e2) * imp.inv_radius;
+    imp.du = e1.z() * imp.inv_radius;
+    imp.dv = e2.z() * imp.inv_radius;
+    imp.k = -q.dot(axis);
+    // the alpha disc reaches past the tangent circle by at most a texel's half-diagonal, and the
+    // circle lies inside the sphere's silhouette cone: a column plane farther than r (with a
+    // margin) from the centre misses it.
+    const double reach = 1.01 * r;
+    imp.reach2 = reach * reach;
+    return imp;
+  }
+
+  // Whether the vertical plane of a column (horizontal direction dx, dy) passes near the ball.
+  static bool ColumnMeetsBall(const Impostor& imp, double cx, double cy, double dx,
+                              double dy) noexcept {
+    const double cross = (imp.centre.x() - cx) * dy - (imp.centre.y() - cy) * dx;
+    const double along = (imp.centre.x() - cx) * dx + (imp.centre.y() - cy) * dy;
+    return along > 0.0 && cross * cross <= imp.reach2 * (dx * dx + dy * dy);
+  }
+
+  // The impostor along the ray (dx, dy, tr) from the camera: false when the ray misses the disc
+  // (outside the quad, a clear texel, or nearer than the near plane); else its eye depth and grey.
+  static BallColumn BallColumnOf(const Impostor& imp, double dx, double dy) noexcept {
+    return {imp.axis.x() * dx + imp.axis.y() * dy,
+            (imp.e1.x() * dx + imp.e1.y() * dy) * imp.inv_radius,
+            (imp.e2.x() * dx + imp.e2.y() * dy) * imp.inv_radius};
+  }
+
+  static bool BallSample(const Impostor& imp, const BallColumn& col, double tr, double* depth,
+                         double* grey) noexcept {
+    const double den = -(col.axis + imp.axis.z() * tr);
+    if (!(den > 0.0)) return false;
+    const double s = -imp.k / den;
+    if (!(s >= kNear)) return false;
+    const double u = imp.u0 + s * (col.u + imp.du * tr);
+    const double v = imp.v0 + s * (col.v + imp.dv * tr);
+    if (!(std::abs(u) <= 1.0 && std::abs(v) <= 1.0)) return false;
+    // nearest texel of the alpha disc: kept when its centre is inside the circle (surely so well
+    // inside it: a texel's centre is within 1/362 of the radius from any of its points).
+    constexpr double kSure = (1.0 - 1.0 / 128.0) * (1.0 - 1.0 / 128.0);
+    if (u * u + v * v > kSure) {
+      const int ti = std::min(Trunc(0.5 * (u + 1.0) * kDiscTexels), kDiscTexels - 1);
+      const int tj = std::min(Trunc(0.5 * (v + 1.0) * kDiscTexels), kDiscTexels - 1);
+      constexpr double kHalf = 0.5 * kDiscTexels;
+      const double x = ti + 0.5 - kHalf, y = tj + 0.5 - kHalf;
+      if (x * x + y * y > kHalf * kHalf) return false;
+    }
+    // shading: the grid cell and its triangle a-b-c (below the diagonal) or a-c-d; both are
+    // c00 + |fu - fv| (c10 or c01 - c00) + min(fu, fv) (c11 - c00).
+    const double gu = (u + 1.0) * (0.5 * kBallGrid), gv = (v + 1.0) * (0.5 * kBallGrid);
+    const int gi = std::min(Trunc(gu), kBallGrid - 1);
+    const int gj = std::min(Trunc(gv), kBallGrid - 1);
+    const double fu = gu - gi, fv = gv - gj;
+    const double* g = imp.grey.data() + gj * kBallSide + gi;
+    const double c00 = g[0], c11 = g[kBallSide + 1];
+    const double side = fu >= fv ? g[1] : g[kBallSide];
+    *grey = c00 + std::abs(fu - fv) * (side - c00) + std::min(fu, fv) * (c11 - c00);
+    *depth = s;
+    return true;
+  }
+
+  double length_ = 0.0, width_ = 0.0, wall_h_ = 0.0, goal_h_ = 0.0;
+  double goal_lo_ = 0.0, goal_hi_ = 0.0, inv_stripe_ = 0.0;
+  int n_stripes_ = 0;
+  std::vector<double> stripe_grey_;
+  double wall_grey_ = 0.0, floor_grey_ = 0.0, ball_grey_ = 0.0, background_ = 0.0;
+  int rows_ = 0, columns_ = 0;
+  std::vector<double> prefix_;  // prefix_[k]: weight of rows 0..k-1
+  double row_scale_ = 0.0, row_offset_ = 0.0;
+  std::vector<double> column_tan_, row_tan_;  // sample directions (optics_, shifted)
+  std::vector<double> column_sum_;
+};
+
+}  // namespace
+
+std::unique_ptr<LineCamera> MakeRaycastCamera(const CameraParams& camera,
+                                              const world::WorldParams& world,
+                                              const SceneAppearance& appearance,
+                                              const Vec2& sample_shift) {
+  return std::make_unique<RaycastCamera>(camera, world, appearance, sample_shift);
+}
+
+}  // namespace evoball::render
