@@ -1,6 +1,7 @@
 // `evoball calibrate`: runs the thesis's measurement protocols (sections 5.2, 5.3) against the
 // reference Khepera model and writes the four default tables; with --fit-samples, fits the
-// reference model's IR parameters to measured Nolfi-format samples instead.
+// reference model's IR parameters to measured Nolfi-format samples instead. `calibrate
+// odometry` and `calibrate ball` (fits to logs of real motion) live in cmd_calibrate_logs.cc.
 
 #include <fmt/core.h>
 
@@ -88,7 +89,8 @@ EVOBALL_REGISTER_COMMAND(55, [](CLI::App& app, int* exit_status) {
   sub->add_option("--cylinder-radius-mm", o->cylinder_radius_mm, "radius of the sampled cylinder")
       ->capture_default_str();
   sub->add_option("--write-model", o->write_model, "with --fit-samples: write the fitted YAML");
-  sub->final_callback([o, exit_status] {
+  sub->final_callback([sub, o, exit_status] {
+    if (!sub->get_subcommands().empty()) return;  // `calibrate odometry` / `calibrate ball`
     if (!o->fit_samples.empty())
       Fit(*o);
     else

@@ -1,5 +1,6 @@
 // `evoball dataset CONFIG --out DIR`: samples, labels and renders a virtual-sensor dataset
-// (thesis section 6.4) and writes the dataset folder (docs/vision.md).
+// (thesis section 6.4) and writes the dataset folder (docs/vision.md). `dataset import` and
+// `dataset export` live in cmd_dataset_import.cc.
 
 #include <fmt/core.h>
 #include <fmt/format.h>
@@ -71,12 +72,17 @@ EVOBALL_REGISTER_COMMAND(60, [](CLI::App& app, int* exit_status) {
   auto opts = std::make_shared<DatasetOptions>();
   CLI::App* sub = app.add_subcommand(
       "dataset", "Sample, label and render a virtual-sensor dataset (docs/vision.md)");
-  sub->add_option("CONFIG", opts->config, "Dataset config (configs/datasets/*.yaml)")->required();
-  sub->add_option("--out,-o", opts->out, "Output dataset folder")->required();
+  sub->add_option("CONFIG", opts->config, "Dataset config (configs/datasets/*.yaml)");
+  sub->add_option("--out,-o", opts->out, "Output dataset folder");
   sub->add_option("--threads,-j", opts->threads, "Rendering threads (results do not depend on it)");
   sub->add_option("--set", opts->sets, "Config override key=value (repeatable)");
   sub->add_flag("--force", opts->force, "Replace an existing non-empty output folder");
-  sub->final_callback([opts, exit_status] { *exit_status = RunDataset(*opts); });
+  sub->final_callback([sub, opts, exit_status] {
+    if (!sub->get_subcommands().empty()) return;  // `dataset import` / `dataset export`
+    if (opts->config.empty()) throw InputError("", 0, "CONFIG", "a dataset config is required");
+    if (opts->out.empty()) throw InputError("", 0, "--out", "is required");
+    *exit_status = RunDataset(*opts);
+  });
 });
 
 }  // namespace

@@ -104,6 +104,10 @@ int RunTrain(const TrainOptions& o) {
   if (o.seed) sets.push_back(fmt::format("seed={}", *o.seed));
   const vision::TrainConfig config = io::LoadTrainConfig(o.config, sets);
   const vision::Dataset dataset = io::ReadDataset(o.dataset);
+  if (config.kind == vision::SensorKind::kBallPosition && !dataset.HasLabel("ball_position"))
+    throw InputError(o.dataset, 0, "ball_position",
+                     "the imported labels have no ball_position column: a position sensor "
+                     "cannot be trained on them");
   ThreadPool pool(o.threads);
   vision::TrainResult result = vision::TrainSensor(config, dataset, &pool);
   vision::SensorProvenance& p = result.sensor.provenance;
@@ -197,6 +201,7 @@ int RunCharacterise(const CharacteriseOptions& o) {
   for (const auto& cl : c.classes) ++tables[cl.factors.size()];
   fmt::print("  classes: {} zero-, {} one- and {} two-dimensional tables\n", tables[0], tables[1],
              tables[2]);
+  if (!c.limits.empty()) fmt::print("  note: {}\n", c.limits);
   fmt::print("wrote {} and {}.analysis.csv\n", o.out, o.out);
   return 0;
 }

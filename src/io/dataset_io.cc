@@ -258,7 +258,7 @@ std::vector<int> ParseSplit(const std::string& file, const std::string& text, in
 std::string CardText(const vision::Dataset& d, const std::string& generator) {
   std::array<int, kNumCategories> per_cat{};
   std::map<int, int> per_class;
-  std::array<int, 4> per_proc{};
+  std::array<int, vision::kNumProcedures> per_proc{};
   int shaded = 0, spinning = 0;
   for (const auto& r : d.records) {
     ++per_cat[static_cast<std::size_t>(r.category)];
@@ -270,17 +270,27 @@ std::string CardText(const vision::Dataset& d, const std::string& generator) {
   std::string s;
   auto out = std::back_inserter(s);
   fmt::format_to(out, "# Dataset card\n\n");
-  fmt::format_to(out,
-                 "Synthetic K213 line images rendered headless by `{}` from the generator config "
-                 "in `config.yaml` (seed {}). Sampling follows section 6.4 of the thesis: sweeps "
-                 "turning past the ball in {} degree steps and reversing away from it; the same "
-                 "for the goal at offsets from its centre line; goal sweeps at a coarser scale "
-                 "with the ball placed in front; background images. Light varies per placement "
-                 "({} to {}), and objects are shaded intermittently (p = {}). Labels come from "
-                 "the world model's visibility geometry (world::ComputeView).\n\n",
-                 generator, d.config.seed, d.config.sampling.sweep_step_deg,
-                 d.config.lighting.light_min, d.config.lighting.light_max,
-                 d.config.lighting.shade_probability);
+  if (!d.import_source.empty())
+    fmt::format_to(out,
+                   "Line images imported by `{}` from {} (seed {} draws the splits). Label "
+                   "columns given: {}. {}\n\n",
+                   generator, d.import_source, d.config.seed, fmt::join(d.label_columns, ", "),
+                   d.HasGeometry() ? "Robot and ball poses are known: the world model's view "
+                                     "labels every image."
+                                   : "Robot and ball poses are not known: characterisation "
+                                     "cannot bucket by geometric factors (docs/vision.md).");
+  else
+    fmt::format_to(out,
+                   "Synthetic K213 line images rendered headless by `{}` from the generator config "
+                   "in `config.yaml` (seed {}). Sampling follows section 6.4 of the thesis: sweeps "
+                   "turning past the ball in {} degree steps and reversing away from it; the same "
+                   "for the goal at offsets from its centre line; goal sweeps at a coarser scale "
+                   "with the ball placed in front; background images. Light varies per placement "
+                   "({} to {}), and objects are shaded intermittently (p = {}). Labels come from "
+                   "the world model's visibility geometry (world::ComputeView).\n\n",
+                   generator, d.config.seed, d.config.sampling.sweep_step_deg,
+                   d.config.lighting.light_min, d.config.lighting.light_max,
+                   d.config.lighting.shade_probability);
   fmt::format_to(out, "- images: {} at {} pixels\n", d.size(), fmt::join(d.pixels, ", "));
   fmt::format_to(out, "- shaded images: {}; spinning images: {}\n\n", shaded, spinning);
   fmt::format_to(out, "## Categories\n\n| category | images |\n|---|---|\n");
@@ -288,9 +298,10 @@ std::string CardText(const vision::Dataset& d, const std::string& generator) {
     fmt::format_to(out, "| {} | {} |\n", vision::CategoryName(static_cast<Category>(k)),
                    per_cat[static_cast<std::size_t>(k)]);
   fmt::format_to(out, "\n## Procedures\n\n| procedure | images |\n|---|---|\n");
-  for (int k = 0; k < 4; ++k)
-    fmt::format_to(out, "| {} | {} |\n", vision::ProcedureName(static_cast<vision::Procedure>(k)),
-                   per_proc[static_cast<std::size_t>(k)]);
+  for (int k = 0; k < vision::kNumProcedures; ++k)
+    if (k < 4 || per_proc[static_cast<std::size_t>(k)] > 0)
+      fmt::format_to(out, "| {} | {} |\n", vision::ProcedureName(static_cast<vision::Procedure>(k)),
+                     per_proc[static_cast<std::size_t>(k)]);
   fmt::format_to(out,
                  "\n## Splits\n\n| split | images | ball | goal | ball_goal | background |\n"
                  "|---|---|---|---|---|---|\n");
@@ -509,6 +520,10 @@ void WriteDataset(const vision::Dataset& d, const std::string& dir, const std::s
   }
   w.Add("labels.csv", LabelsCsv(d.records));
   meta["labels"] = "labels.csv";
+  if (!d.label_columns.empty()) {
+    meta["import_source"] = d.import_source;
+    meta["label_columns"] = d.label_columns;
+  }
   for (const auto& s : d.splits) {
     w.Add("splits/" + s.name + ".txt", SplitText(s));
     meta["splits"][s.name] = s.indices.size();
@@ -579,6 +594,8 @@ vision::Dataset ReadDataset(const std::string& dir) {
                        fmt::format("format version {} is not supported (expected {})",
                                    meta.at("version").dump(), kFormatVersion));
     d.pixels = meta.at("pixels").get<std::vector<int>>();
+    d.import_source = meta.value("import_source", std::string());
+    d.label_columns = meta.value("label_columns", std::vector<std::string>());
   } catch (const nlohmann::json::exception& e) {
     throw InputError(meta_path, 0, "", std::string("malformed dataset.json: ") + e.what());
   }

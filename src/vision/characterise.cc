@@ -90,7 +90,12 @@ Characterisation Characterise(const Sensor& sensor, const Dataset& dataset,
   const bool detector = IsDetector(sensor.kind);
   const int width = detector ? 1 : static_cast<int>(sensor.position_values.size());
 
+  // Without poses the view cannot be computed: the labels' presence (and image class, when
+  // given) stand in for it, and no factor can be bucketed.
+  const bool geometry = dataset.HasGeometry();
+  const bool classes = dataset.HasImageClasses();
   std::vector<std::vector<Sample>> by_class(static_cast<std::size_t>(num_classes));
+  std::array<std::vector<Sample>, 4> unclassed;  // by presence, when classes are unknown
   std::array<int, kNumCategories> per_category{};
   std::vector<double> raw_all, target_all;
   int correct_all = 0;
@@ -98,11 +103,15 @@ Characterisation Characterise(const Sensor& sensor, const Dataset& dataset,
     const ImageRecord& r = dataset.records[static_cast<std::size_t>(i)];
     ++per_category[static_cast<std::size_t>(r.category)];
     Sample s;
-    s.view = world::ComputeView(world, r.scene.robot, r.scene.has_ball ? &r.scene.ball : nullptr);
+    if (geometry)
+      s.view = world::ComputeView(world, r.scene.robot, r.scene.has_ball ? &r.scene.ball : nullptr);
+    else
+      s.view.image_class = r.image_class;
     const double raw = sensor.Raw(dataset.Image(res, i));
     if (detector) {
-      const bool truth = sensor.kind == SensorKind::kBallDetector ? world::BallPresent(s.view)
-                                                                  : world::GoalPresent(s.view);
+      const bool ball = geometry ? world::BallPresent(s.view) : r.ball_present;
+      const bool goal = geometry ? world::GoalPresent(s.view) : r.goal_present;
+      const bool truth = sensor.kind == SensorKind::kBallDetector ? ball : goal;
       s.response = (raw > 0.0) == truth ? 1.0 : 0.0;
       correct_all += static_cast<int>(s.response);
     } else {
@@ -113,7 +122,11 @@ Characterisation Characterise(const Sensor& sensor, const Dataset& dataset,
         target_all.push_back(r.ball_position);
       }
     }
-    by_class[static_cast<std::size_t>(s.view.image_class)].push_back(s);
+    if (classes)
+      by_class[static_cast<std::size_t>(s.view.image_class)].push_back(s);
+    else
+      unclassed[static_cast<std::size_t>((r.ball_present ? 1 : 0) + (r.goal_present ? 2 : 0))]
+          .push_back(s);
   }
   for (int k = 0; k < kNumCategories; ++k)
     if (per_category[static_cast<std::size_t>(k)] == 0)
@@ -137,15 +150,28 @@ Characterisation Characterise(const Sensor& sensor, const Dataset& dataset,
   std::array<std::vector<double>, 5> pooled;  // [presence] and [4] = everything
   std::array<int, 5> pooled_n{};
   for (auto& v : pooled) v.assign(static_cast<std::size_t>(width), 0.0);
+  auto pool = [&](const Sample& s, int p) {
+    for (int slot : {p, 4}) {
+      ++pooled_n[static_cast<std::size_t>(slot)];
+      if (detector)
+        pooled[static_cast<std::size_t>(slot)][0] += s.response;
+      else
+        pooled[static_cast<std::size_t>(slot)][static_cast<std::size_t>(s.output)] += 1.0;
+    }
+  };
   for (int cls = 0; cls < num_classes; ++cls)
-    for (const Sample& s : by_class[static_cast<std::size_t>(cls)])
-      for (int slot : {presence(cls), 4}) {
-        ++pooled_n[static_cast<std::size_t>(slot)];
-        if (detector)
-          pooled[static_cast<std::size_t>(slot)][0] += s.response;
-        else
-          pooled[static_cast<std::size_t>(slot)][static_cast<std::size_t>(s.output)] += 1.0;
-      }
+    for (const Sample& s : by_class[static_cast<std::size_t>(cls)]) pool(s, presence(cls));
+  for (int p = 0; p < 4; ++p)
+    for (const Sample& s : unclassed[static_cast<std::size_t>(p)]) pool(s, p);
+  if (!geometry)
+    c.limits = fmt::format(
+        "the dataset has no robot and ball poses: built {} without factor axes{}; cannot build "
+        "axes over ball_width_deg, ball_distance_m, ball_angle_deg, ball_position, "
+        "ball_visible_fraction, goal_width_deg, goal_distance_m or goal_angle_deg",
+        classes ? "one table per observed image class (from the image_class column)"
+                : "one table per category (ball, goal, ball and goal, background), applied to "
+                  "every image class of that category,",
+        classes ? "" : " (no image_class column: no per-class tables)");
 
   c.detector.classes.resize(static_cast<std::size_t>(num_classes));
   c.position.classes.resize(static_cast<std::size_t>(num_classes));
@@ -170,7 +196,7 @@ Characterisation Characterise(const Sensor& sensor, const Dataset& dataset,
     for (const Sample& s : samples) a.mean += s.response;
     a.mean /= a.images;
     // One-way ANOVA of the response over buckets of each candidate factor.
-    for (SensorFactor f : CandidateFactors(cls)) {
+    for (SensorFactor f : geometry ? CandidateFactors(cls) : std::vector<SensorFactor>{}) {
       FactorTest t;
       t.factor = f;
       std::vector<double> values;

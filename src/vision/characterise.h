@@ -55,6 +55,9 @@ struct Characterisation {
   std::vector<ClassAnalysis> classes;           ///< per image class (NumImageClasses())
   world::DetectorCharacterisation detector;     ///< table (detectors)
   world::PositionCharacterisation position;     ///< table (position sensor)
+  /// What could not be built because the dataset's labels lack poses or image classes (an
+  /// imported dataset); empty when every table could be built.
+  std::string limits;
 };
 
 /// The factors recorded for a class: ball factors when the class shows the ball, goal factors

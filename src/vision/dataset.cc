@@ -21,8 +21,8 @@ constexpr std::uint64_t kStreamFrame = 3;
 
 constexpr std::array<std::string_view, kNumCategories> kCategoryNames{"ball", "goal", "ball_goal",
                                                                       "background"};
-constexpr std::array<std::string_view, 4> kProcedureNames{"ball_sweep", "goal_sweep", "combo_sweep",
-                                                          "background"};
+constexpr std::array<std::string_view, kNumProcedures> kProcedureNames{
+    "ball_sweep", "goal_sweep", "combo_sweep", "background", "imported"};
 constexpr std::array<std::string_view, 4> kShadeNames{"none", "robot", "ball", "goal"};
 
 template <std::size_t N>
@@ -299,6 +299,9 @@ class Planner {
       case Procedure::kBackground:
         BackgroundImages(rng);
         break;
+      case Procedure::kImported:
+        EVOBALL_CHECK(false, "the planner never runs the imported procedure");
+        break;
     }
   }
 
@@ -478,6 +481,20 @@ const Split* Dataset::FindSplit(std::string_view name) const {
     if (s.name == name) return &s;
   return nullptr;
 }
+
+bool Dataset::HasLabel(std::string_view column) const {
+  if (label_columns.empty()) return true;
+  return std::find(label_columns.begin(), label_columns.end(), column) != label_columns.end();
+}
+
+bool Dataset::HasGeometry() const {
+  for (std::string_view c :
+       {"robot_x_m", "robot_y_m", "robot_theta_rad", "has_ball", "ball_x_m", "ball_y_m"})
+    if (!HasLabel(c)) return false;
+  return true;
+}
+
+bool Dataset::HasImageClasses() const { return HasGeometry() || HasLabel("image_class"); }
 
 std::uint64_t FrameSeed(std::uint64_t dataset_seed, int index) noexcept {
   return DeriveSeed(dataset_seed, {kStreamFrame, static_cast<std::uint64_t>(index)});

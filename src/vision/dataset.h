@@ -39,8 +39,10 @@ enum class Procedure : std::uint8_t {
   kGoalSweep = 1,   ///< turning past the goal at offsets from its centre line
   kComboSweep = 2,  ///< goal sweeps at a coarser scale with the ball placed in front
   kBackground = 3,  ///< random headings with nothing in view
+  kImported = 4,    ///< brought in by `evoball dataset import` (no sampling procedure known)
 };
-/// "ball_sweep", "goal_sweep", "combo_sweep", "background".
+inline constexpr int kNumProcedures = 5;  ///< number of Procedure values
+/// "ball_sweep", "goal_sweep", "combo_sweep", "background", "imported".
 std::string_view ProcedureName(Procedure p) noexcept;
 /// Procedure from its name; false when unknown.
 bool ParseProcedure(std::string_view name, Procedure* out) noexcept;
@@ -212,6 +214,10 @@ struct Dataset {
   std::vector<std::vector<std::uint8_t>> images;  ///< per resolution: count * pixels bytes
   std::vector<ImageRecord> records;               ///< labels
   std::vector<Split> splits;                      ///< splits
+  /// The label columns an imported dataset came with (docs/vision.md, "Importing"); empty for
+  /// a rendered dataset, whose labels are complete. Absent columns hold their defaults.
+  std::vector<std::string> label_columns;
+  std::string import_source;  ///< the files an imported dataset was read from ("" rendered)
 
   /// Number of images.
   int size() const { return static_cast<int>(records.size()); }
@@ -221,6 +227,14 @@ struct Dataset {
   std::span<const std::uint8_t> Image(int resolution_index, int i) const;
   /// The split with this name, or null.
   const Split* FindSplit(std::string_view name) const;
+  /// Whether the labels include this labels.csv column (always true for a rendered dataset).
+  bool HasLabel(std::string_view column) const;
+  /// Whether robot and ball poses are known, so that the world model's view (image class and
+  /// geometric factors) can be computed for every image.
+  bool HasGeometry() const;
+  /// Whether each image's class (section 6.1) is known: from the geometry or an image_class
+  /// column.
+  bool HasImageClasses() const;
 };
 
 /// The frame seed of image index i (every image's noise comes from this stream).
