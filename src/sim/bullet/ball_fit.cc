@@ -315,10 +315,10 @@ BallFit FitBallLog(std::span<const BallLogRow> rows, const BallFitOptions& o,
         continue;
       }
       // After the impact: free flight at the rebound speed V until t1 (bullet's wall friction
-      // lifts the ball off the floor; 0 for a ball that stays down), then rolling at a_roll
-      // from speed vr: the sliding in between lasts milliseconds and is taken as a jump in
-      // speed (the floor friction comes from sliding starts instead). For fixed t1 the wall
-      // distance is linear in (c0, V, vr) once the rolling deceleration is taken off.
+      // lifts the ball off the floor; 0 for a ball that stays down), a jump in speed on landing,
+      // sliding at mu g (mu from the sliding starts) and rolling at a_roll. For fixed t1 and
+      // sliding time the wall distance is linear in (c0, V, landing speed) once the known
+      // decelerations are taken off.
       std::vector<double> tw, dw;
       for (std::size_t i = 0; i < tb.size() && tb[i] <= tb.front() + kPostWindowS; ++i) {
         tw.push_back(tb[i]);
@@ -327,15 +327,15 @@ BallFit FitBallLog(std::span<const BallLogRow> rows, const BallFitOptions& o,
       BounceFit best;
       double best_sse = std::numeric_limits<double>::infinity();
       std::array<double, 3> best_c{};
-      double best_t1 = 0.0;
+      double best_t1 = 0.0, best_ts = 0.0;
       std::vector<double> target(tw.size());
       const double mu_g = fit.floor_friction.pieces > 0 ? fit.floor_friction.value * o.gravity_mps2
                                                         : std::numeric_limits<double>::infinity();
       if (tw.size() >= 6) {
         for (int i1 = 0; i1 <= kBreakSteps; ++i1) {
           const double t1 = ta.back() + i1 * kBreakStepS;
-          // With mu known the slide after the flight lasts ts and the rolling speed follows
-          // (V - mu g ts); without, the slide is a jump to a free rolling speed.
+          // On landing the speed jumps (the floor's friction impulse) to vj; with mu known the
+          // ball then slides for ts at mu g before rolling, without, it rolls at once.
           const int num_slides = std::isfinite(mu_g) ? kBreakSteps / 2 : 1;
           for (int i2 = 0; i2 < num_slides; ++i2) {
             const double ts = std::isfinite(mu_g) ? i2 * kBreakStepS : 0.0;
@@ -351,28 +351,18 @@ BallFit FitBallLog(std::span<const BallLogRow> rows, const BallFitOptions& o,
             }
             std::array<double, 3> c{};
             double sse = 0.0;
-            const bool ok =
-                std::isfinite(mu_g)
-                    ? [&] {
-                        std::array<double, 2> c2{};
-                        const bool r = LinearFit<2>(
-                            tw, target, [](double x) { return std::array<double, 2>{1.0, x}; },
-                            &c2, &sse);
-                        c = {c2[0], c2[1], c2[1] - mu_g * ts};
-                        return r;
-                      }()
-                    : LinearFit<3>(
-                          tw, target,
-                          [t1](double x) {
-                            return std::array<double, 3>{1.0, std::min(x, t1),
-                                                         std::max(0.0, x - t1)};
-                          },
-                          &c, &sse);
+            const bool ok = LinearFit<3>(
+                tw, target,
+                [t1](double x) {
+                  return std::array<double, 3>{1.0, std::min(x, t1), std::max(0.0, x - t1)};
+                },
+                &c, &sse);
             if (!ok) continue;
             if (sse < best_sse) {
               best_sse = sse;
               best_c = c;
               best_t1 = t1;
+              best_ts = ts;
             }
           }
         }
@@ -396,7 +386,7 @@ BallFit FitBallLog(std::span<const BallLogRow> rows, const BallFitOptions& o,
           best.v_in_mps = -(qa[1] + 2 * qa[2] * ti);
           best.v_out_mps = best_c[1];
           best.flight_s = std::max(0.0, best_t1 - ti);
-          best.v_roll_mps = best_c[2];
+          best.v_roll_mps = best_c[2] - (std::isfinite(mu_g) ? mu_g * best_ts : 0.0);
           if (!(best.v_in_mps > 0.0) || !(best.v_out_mps > 0.0))
             best_sse = std::numeric_limits<double>::infinity();
         }
@@ -406,6 +396,12 @@ BallFit FitBallLog(std::span<const BallLogRow> rows, const BallFitOptions& o,
             "run '{}': bounce at t = {:.3f} s could not be fitted (too few positions after it, "
             "or no rebound)",
             run.name, t0));
+        continue;
+      }
+      if (best.v_in_mps < o.min_impact_speed_mps) {
+        fit.warnings.push_back(fmt::format(
+            "run '{}': bounce at t = {:.3f} s skipped: approach speed {:.3f} m/s is below {:g}",
+            run.name, t0, best.v_in_mps, o.min_impact_speed_mps));
         continue;
       }
       fit.bounces.push_back(best);

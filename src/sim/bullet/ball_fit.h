@@ -26,13 +26,14 @@ struct BallLogRow {
 
 /// Geometry and settings of the fit.
 struct BallFitOptions {
-  double inertia_factor = 2.0 / 3.0;  ///< k = I / (m r^2) of the ball (bullet.ball_inertia_factor)
-  double ball_radius_m = 0.0325;      ///< ball radius, m
-  double pitch_length_m = 0.8;        ///< walls at x = 0 and x = length, m
-  double pitch_width_m = 0.7;         ///< walls at y = 0 and y = width, m
-  double contact_margin_m = 0.01;     ///< a closest approach within radius + this is a bounce, m
-  int min_rolling_points = 10;        ///< fewest positions of a free-rolling segment
-  double gravity_mps2 = 9.81;         ///< g, m/s^2
+  double inertia_factor = 2.0 / 3.0;   ///< k = I / (m r^2) of the ball (bullet.ball_inertia_factor)
+  double ball_radius_m = 0.0325;       ///< ball radius, m
+  double pitch_length_m = 0.8;         ///< walls at x = 0 and x = length, m
+  double pitch_width_m = 0.7;          ///< walls at y = 0 and y = width, m
+  double contact_margin_m = 0.01;      ///< a closest approach within radius + this is a bounce, m
+  int min_rolling_points = 10;         ///< fewest positions of a free-rolling segment
+  double min_impact_speed_mps = 0.25;  ///< slower bounces are skipped (biased fits), m/s
+  double gravity_mps2 = 9.81;          ///< g, m/s^2
 };
 
 /// An estimate with its 95% confidence interval over the independent pieces it pools.
