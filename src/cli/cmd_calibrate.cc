@@ -90,7 +90,8 @@ EVOBALL_REGISTER_COMMAND(55, [](CLI::App& app, int* exit_status) {
       ->capture_default_str();
   sub->add_option("--write-model", o->write_model, "with --fit-samples: write the fitted YAML");
   sub->final_callback([sub, o, exit_status] {
-    if (!sub->get_subcommands().empty()) return;  // `calibrate odometry` / `calibrate ball`
+    for (const CLI::App* child : sub->get_subcommands({}))
+      if (child->parsed()) return;  // `calibrate odometry` / `calibrate ball` ran
     if (!o->fit_samples.empty())
       Fit(*o);
     else

@@ -89,41 +89,21 @@ int RunBall(const BallOptions& o) {
   f.pitch_width_m = world.pitch.width_m;
   f.contact_margin_m = o.contact_margin_mm * 1e-3;
   const sim::BallFit fit = sim::FitBallLog(rows, f, o.log);
-  fmt::print("{}: {} runs, {} free-rolling segments, {} bounces fitted\n", o.log, fit.runs,
-             fit.deceleration_mps2.pieces, fit.bounces.size());
+  fmt::print("{}: {} runs, {} free-rolling stretches, {} sliding starts, {} bounces fitted\n",
+             o.log, fit.runs, fit.deceleration_mps2.pieces, fit.slides.size(), fit.bounces.size());
   fmt::print("  rolling deceleration {} m/s^2\n", Interval(fit.deceleration_mps2, 4));
   fmt::print("  ball_rolling_resistance {}\n", Interval(fit.rolling_resistance, 4));
-  if (fit.restitution.pieces > 0) {
-    fmt::print("  ball_wall_restitution {}\n", Interval(fit.restitution, 3));
+  if (fit.floor_friction.pieces > 0)
     fmt::print("  ball_floor_friction {}\n", Interval(fit.floor_friction, 3));
-  }
+  if (fit.restitution.pieces > 0)
+    fmt::print("  ball_wall_restitution {}\n", Interval(fit.restitution, 3));
   for (const std::string& w : fit.warnings) fmt::print("warning: {}\n", w);
-  std::string yaml = fmt::format(
-      "# The bullet ball fitted by `evoball calibrate ball --log {}` ({}), inertia factor {:g}:\n"
-      "# {} runs; rolling deceleration {} m/s^2.\n"
-      "# Intervals are 95% Student-t intervals over the independent pieces (docs/bullet.md).\n"
-      "bullet:\n"
-      "  ball_inertia_factor: {}\n"
-      "  ball_rolling_resistance: {}  # 95% CI {:.5f} .. {:.5f} over {} free-rolling segments\n",
-      o.log, BuildVersion(), o.inertia_factor, fit.runs, Interval(fit.deceleration_mps2, 4),
-      o.inertia_factor, fit.rolling_resistance.value, fit.rolling_resistance.lo,
-      fit.rolling_resistance.hi, fit.rolling_resistance.pieces);
-  if (fit.restitution.pieces > 0) {
-    if (fit.restitution.value > 1.0 || fit.floor_friction.value <= 0.0)
-      throw InputError(o.log, 0, "",
-                       fmt::format("the bounce fit is not physical (restitution {:.3f}, friction "
-                                   "{:.3f}): check the log's walls and timing",
-                                   fit.restitution.value, fit.floor_friction.value));
-    yaml += fmt::format(
-        "  ball_wall_restitution: {}  # 95% CI {:.4f} .. {:.4f} over {} bounces\n"
-        "  ball_floor_friction: {}  # 95% CI {:.4f} .. {:.4f} over {} bounces (sliding after "
-        "the rebound)\n",
-        fit.restitution.value, fit.restitution.lo, fit.restitution.hi, fit.restitution.pieces,
-        fit.floor_friction.value, fit.floor_friction.lo, fit.floor_friction.hi,
-        fit.floor_friction.pieces);
-  } else {
-    yaml += "# no wall bounce in the log: restitution and floor friction keep their defaults\n";
-  }
+  const std::string yaml = io::FormatBallFitYaml(
+      fit, o.inertia_factor,
+      fmt::format("The bullet ball fitted by `evoball calibrate ball --log {}` ({}), inertia "
+                  "factor {:g}.",
+                  o.log, BuildVersion(), o.inertia_factor),
+      o.log);
   io::WriteFileAtomic(o.out, yaml);
   fmt::print("wrote {}\n", o.out);
   return 0;

@@ -78,7 +78,8 @@ EVOBALL_REGISTER_COMMAND(60, [](CLI::App& app, int* exit_status) {
   sub->add_option("--set", opts->sets, "Config override key=value (repeatable)");
   sub->add_flag("--force", opts->force, "Replace an existing non-empty output folder");
   sub->final_callback([sub, opts, exit_status] {
-    if (!sub->get_subcommands().empty()) return;  // `dataset import` / `dataset export`
+    for (const CLI::App* child : sub->get_subcommands({}))
+      if (child->parsed()) return;  // `dataset import` / `dataset export` ran
     if (opts->config.empty()) throw InputError("", 0, "CONFIG", "a dataset config is required");
     if (opts->out.empty()) throw InputError("", 0, "--out", "is required");
     *exit_status = RunDataset(*opts);

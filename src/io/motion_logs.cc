@@ -177,4 +177,40 @@ std::string FormatBallLog(const std::vector<sim::BallLogRow>& rows) {
   return s;
 }
 
+std::string FormatBallFitYaml(const sim::BallFit& fit, double inertia_factor,
+                              const std::string& provenance, const std::string& log_name) {
+  const auto bad = [&](const char* key, double v, const char* range) {
+    throw InputError(log_name, 0, key,
+                     fmt::format("the fitted value {:.4g} is outside the backend's range {}: "
+                                 "check the log's walls, timing and protocol",
+                                 v, range));
+  };
+  const sim::FitEstimate& crr = fit.rolling_resistance;
+  if (!(crr.value > 0.0 && crr.value <= 1.0)) bad("ball_rolling_resistance", crr.value, "(0, 1]");
+  std::string s = fmt::format(
+      "# {}\n# {} runs; rolling deceleration {:.5f} m/s^2 (95% CI {:.5f} .. {:.5f}).\n"
+      "# Intervals: 95% Student t over the independent pieces (docs/bullet.md).\n"
+      "bullet:\n  ball_inertia_factor: {}\n"
+      "  ball_rolling_resistance: {}  # 95% CI {:.5f} .. {:.5f}, {} free-rolling stretches\n",
+      provenance, fit.runs, fit.deceleration_mps2.value, fit.deceleration_mps2.lo,
+      fit.deceleration_mps2.hi, inertia_factor, crr.value, crr.lo, crr.hi, crr.pieces);
+  if (fit.floor_friction.pieces > 0) {
+    const sim::FitEstimate& mu = fit.floor_friction;
+    if (!(mu.value > 0.0 && mu.value <= 10.0)) bad("ball_floor_friction", mu.value, "(0, 10]");
+    s += fmt::format("  ball_floor_friction: {}  # 95% CI {:.4f} .. {:.4f}, {} sliding starts\n",
+                     mu.value, mu.lo, mu.hi, mu.pieces);
+  } else {
+    s += "  # no sliding start in the log: ball_floor_friction keeps its default\n";
+  }
+  if (fit.restitution.pieces > 0) {
+    const sim::FitEstimate& e = fit.restitution;
+    if (!(e.value > 0.0 && e.value <= 1.0)) bad("ball_wall_restitution", e.value, "(0, 1]");
+    s += fmt::format("  ball_wall_restitution: {}  # 95% CI {:.4f} .. {:.4f}, {} bounces\n",
+                     e.value, e.lo, e.hi, e.pieces);
+  } else {
+    s += "  # no usable wall bounce in the log: ball_wall_restitution keeps its default\n";
+  }
+  return s;
+}
+
 }  // namespace evoball::io
