@@ -1,6 +1,3 @@
-// Line-camera frame costs: a 64-pixel frame unblurred, with motion blur
-// while spinning (1 rev/s by default), and dataset-style random frames. One camera, one thread;
-// each benchmark runs for the OSMesa and the EGL surfaceless backend (/osmesa, /egl).
 // Line-camera frame costs: a 64-pixel frame unblurred, with motion blur while spinning (1 rev/s:
 // 32 sub-frames), and dataset-style random frames. One camera, one thread; each benchmark runs
 // for the OSMesa and the EGL surfaceless GL backends and the ray caster (/gl:1 OSMesa, /gl:2 EGL,

@@ -2,10 +2,7 @@
 // still and while spinning (motion blur), and images per second for dataset-style rendering
 // (random pose, ball and light each frame). Each figure is the median of --repetitions runs;
 // wall and CPU time are both given (CPU time is steadier on a shared machine). LP_NUM_THREADS is
-// 0 unless the user set it (main.cc). --gl picks the backend (osmesa, egl,
-// auto, or all: every backend available here, one after the other).
-// wall and CPU time are both given (CPU time is steadier on a shared machine). LP_NUM_THREADS=0
-// is set unless already given. --gl picks the renderer (osmesa, egl, raycast, auto, or all: every
+// 0 unless the user set it (main.cc). --gl picks the renderer (osmesa, egl, raycast, auto, or all: every
 // renderer available here, one after the other, then a side-by-side table of frames per CPU
 // second with the ratios to OSMesa). The ray caster runs --raycast-factor times as many frames.
 

@@ -13,7 +13,7 @@
 #include "cli/build_info.h"
 #include "cli/command.h"
 #include "core/error.h"
-#include "io/config_reader.h"
+#include "config/config_reader.h"
 #include "io/dataset_import.h"
 #include "io/dataset_io.h"
 #include "io/files.h"
@@ -39,18 +39,18 @@ vision::SplitConfig ReadSplits(const std::vector<std::string>& sets) {
     if (s.rfind("splits.", 0) != 0)
       throw InputError("--set", 0, s.substr(0, s.find('=')),
                        "only splits.* can be set on an import (the images fix the rest)");
-  io::ConfigReader root = io::ConfigReader::FromString(
+  config::ConfigReader root = config::ConfigReader::FromString(
       io::DatasetConfigYaml(defaults).substr(io::DatasetConfigYaml(defaults).find("splits:")),
       "--set");
   for (const std::string& s : sets) root.ApplyOverride(s);
   vision::SplitConfig c = defaults.splits;
-  io::ConfigReader r = root.Child("splits");
+  config::ConfigReader r = root.Child("splits");
   r.Read("train", &c.train);
   r.Read("validation", &c.validation);
   for (const char* key : {"mixed", "goal_detector"}) {
     std::array<double, vision::kNumCategories>& shares =
         std::string(key) == "mixed" ? c.mixed : c.goal_detector;
-    io::ConfigReader child = r.Child(key);
+    config::ConfigReader child = r.Child(key);
     for (int k = 0; k < vision::kNumCategories; ++k)
       child.Read(vision::CategoryName(static_cast<vision::Category>(k)), &shares[k]);
     child.Finish();

@@ -28,7 +28,7 @@ std::vector<sim::BallLogRow> ReadBallLog(const std::string& path);
 std::string FormatBallLog(const std::vector<sim::BallLogRow>& rows);
 
 /// A YAML document with a `bullet:` section from a ball fit (the estimated keys only, each with
-/// its interval as a comment) under comment lines of provenance, which io::ReadBulletParams
+/// its interval as a comment) under comment lines of provenance, which config::ReadBulletParams
 /// reads. Throws InputError (file log_name) when the estimates are out of the backend's ranges.
 std::string FormatBallFitYaml(const sim::BallFit& fit, double inertia_factor,
                               const std::string& provenance, const std::string& log_name);

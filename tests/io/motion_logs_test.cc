@@ -5,8 +5,8 @@
 #include <fstream>
 
 #include "core/error.h"
-#include "io/bullet_config.h"
-#include "io/config_reader.h"
+#include "config/bullet_config.h"
+#include "config/config_reader.h"
 #include "test_dir.h"
 
 namespace evoball::io {

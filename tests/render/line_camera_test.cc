@@ -1,6 +1,4 @@
-// Known scenes through the line camera, run against every GL backend
-// (OSMesa and EGL surfaceless; a backend this machine lacks is skipped with the reason).
-// Known scenes through the line camera (issue 5, "Done when" 1), run against every renderer
+// Known scenes through the line camera, run against every renderer
 // (OSMesa and EGL surfaceless, a backend this machine lacks skipped with the reason, and the ray
 // caster).
 
