@@ -39,6 +39,35 @@ add_subdirectory(src/io)
 add_subdirectory(src/dist)
 add_subdirectory(src/cli)
 
+# the Python module (src/python, docs/python.md): on by default when pybind11 and Python are found.
+option(EVOBALL_WITH_PYTHON "Build the Python module evoball (needs pybind11-dev, python3-dev)" ON)
+set(EVOBALL_PYTHON_BUILT OFF)
+if(EVOBALL_WITH_PYTHON AND EVOBALL_SANITIZE)
+  message(STATUS "evoball: Python module not built: a sanitizer build cannot be loaded by python3")
+elseif(EVOBALL_WITH_PYTHON)
+  # the system interpreter (where Debian's numpy and pytest are), not one earlier on PATH
+  if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 3.9 COMPONENTS Interpreter Development.Module QUIET)
+  if(Python3_FOUND)
+    find_package(pybind11 2.6 CONFIG QUIET)  # uses the Python3 found here
+  endif()
+  if(Python3_FOUND AND pybind11_FOUND)
+    set(EVOBALL_PYTHON_INSTALL_DIR
+        "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
+        CACHE STRING "Where `cmake --install` puts the Python package, relative to the prefix")
+    message(STATUS "evoball: Python module on (Python ${Python3_VERSION}, pybind11 "
+                   "${pybind11_VERSION}): PYTHONPATH=${PROJECT_BINARY_DIR}/python")
+    add_subdirectory(src/python)
+    set(EVOBALL_PYTHON_BUILT ON)
+  else()
+    message(STATUS "evoball: Python module not built: pybind11 or the Python headers are missing "
+                   "(apt-get install pybind11-dev python3-dev python3-numpy, or "
+                   "-DEVOBALL_WITH_PYTHON=OFF to silence this)")
+  endif()
+endif()
+
 if(EVOBALL_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

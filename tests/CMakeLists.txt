@@ -11,7 +11,7 @@ function(evoball_test name)
                        PROPERTIES ENVIRONMENT "EVOBALL_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endfunction()
 
-foreach(layer core gp world sim/lut sim/bullet sim render vision tasks io dist cli)
+foreach(layer core gp world sim/lut sim/bullet sim render vision tasks io dist cli python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

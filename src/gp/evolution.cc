@@ -129,10 +129,29 @@ void Evolution::Evaluate(std::vector<Pending>& batch, int generation) {
     p.individual.fitness = fitness_(p.individual, ctx);
     p.individual.evaluated = true;
   };
-  if (pool_)
+  if (batch_fitness_) {
+    std::vector<const Individual*> individuals;
+    std::vector<EvalContext> contexts;
+    std::vector<double> fitness(todo.size(), 0.0);
+    for (Pending* p : todo) {
+      individuals.push_back(&p->individual);
+      EvalContext ctx;
+      ctx.seed = seed_;
+      ctx.generation = generation;
+      ctx.individual = p->eval_index;
+      contexts.push_back(ctx);
+    }
+    batch_fitness_(individuals, contexts, &fitness);
+    EVOBALL_CHECK(fitness.size() == todo.size(), "batch fitness changed the result size");
+    for (std::size_t i = 0; i < todo.size(); ++i) {
+      todo[i]->individual.fitness = fitness[i];
+      todo[i]->individual.evaluated = true;
+    }
+  } else if (pool_) {
     pool_->ParallelFor(todo.size(), run);
-  else
+  } else {
     for (std::size_t i = 0; i < todo.size(); ++i) run(i, 0);
+  }
   evaluations_ += static_cast<std::int64_t>(todo.size());
   // Best of run, scanning in batch order so ties resolve the same way for any thread count.
   for (const Pending& p : batch)

@@ -10,6 +10,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "core/thread_pool.h"
@@ -31,6 +32,12 @@ struct EvalContext {
 /// Fitness of an individual, higher is better. Called concurrently from pool workers; must be
 /// a pure function of (individual, ctx.seed, ctx.generation, ctx.individual).
 using FitnessFn = std::function<double(const Individual&, const EvalContext&)>;
+
+/// Fitness of a whole batch at once (e.g. a vectorised evaluator in another language): fills
+/// (*fitness)[i] for individuals[i] evaluated in contexts[i]; called on the caller's thread.
+using BatchFitnessFn =
+    std::function<void(const std::vector<const Individual*>& individuals,
+                       const std::vector<EvalContext>& contexts, std::vector<double>* fitness)>;
 
 /// Statistics of one generation over all islands (fitness is raw, before parsimony).
 struct GenerationStats {
@@ -68,6 +75,9 @@ class Evolution {
   /// True when params.generations generations have run after the initial one, or the best
   /// fitness reached the target fitness.
   bool Done() const;
+  /// Evaluates every batch with batch (one call per batch, on the caller's thread) instead of
+  /// the per-individual FitnessFn; an empty function restores the FitnessFn.
+  void SetBatchFitness(BatchFitnessFn batch) { batch_fitness_ = std::move(batch); }
   /// Stops early once some individual reaches this fitness (default: never).
   void SetTargetFitness(double fitness) { target_fitness_ = fitness; }
   /// Per-generation statistics, generation 0 first.
@@ -122,6 +132,7 @@ class Evolution {
   GpParams params_;
   std::shared_ptr<const PrimitiveSet> primitives_;
   FitnessFn fitness_;
+  BatchFitnessFn batch_fitness_;
   ThreadPool* pool_;
   std::uint64_t seed_;
   std::vector<std::vector<Individual>> islands_;

@@ -107,6 +107,29 @@ TEST(EvolutionTest, BitIdenticalForAnyThreadCount) {
   }
 }
 
+TEST(EvolutionTest, BatchFitnessGivesTheSameRunAsThePerIndividualFitness) {
+  for (const Variant& v : Variants()) {
+    const FitnessFn unused = [](const Individual&, const EvalContext&) {
+      ADD_FAILURE() << "the per-individual fitness must not be called";
+      return 0.0;
+    };
+    Evolution evo(v.params, Language(), unused, nullptr, 77);
+    int calls = 0;
+    evo.SetBatchFitness([&calls](const std::vector<const Individual*>& individuals,
+                                 const std::vector<EvalContext>& contexts,
+                                 std::vector<double>* fitness) {
+      ++calls;
+      ASSERT_EQ(individuals.size(), contexts.size());
+      for (std::size_t i = 0; i < individuals.size(); ++i)
+        (*fitness)[i] = Fitness(*individuals[i], contexts[i]);
+    });
+    evo.Initialise();
+    while (!evo.Done()) evo.RunGeneration();
+    EXPECT_EQ(Trace(evo), RunToEnd(v.params, 1, 77)) << v.name;
+    EXPECT_GE(calls, v.params.generations + 1) << v.name;
+  }
+}
+
 TEST(EvolutionTest, ResumeIsBitIdentical) {
   for (const Variant& v : Variants()) {
     GpParams params = v.params;
