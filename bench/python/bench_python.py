@@ -9,7 +9,7 @@
   3. Camera.render_batch frames per second (still, and spinning at 360 deg/s), to compare with
      `evoball bench render`.
 
-  PYTHONPATH=build/ci/python taskset -c 0 python3 bench/python/bench_python.py
+  PYTHONPATH=build/ci/python taskset -c 0 python3 bench/python/bench_python.py [--cpu]
 """
 
 import argparse
@@ -21,13 +21,17 @@ import numpy as np
 import evoball
 
 
+CPU = False  # --cpu: rates per CPU second of this process (steadier on a shared machine)
+
+
 def median_rate(fn, count, repetitions):
-    """Median of count / seconds over repetitions calls of fn()."""
+    """Median of count / seconds (wall, or CPU with --cpu) over repetitions calls of fn()."""
+    clock = time.process_time if CPU else time.perf_counter
     rates = []
     for _ in range(repetitions):
-        t0 = time.perf_counter()
+        t0 = clock()
         fn()
-        rates.append(count / (time.perf_counter() - t0))
+        rates.append(count / (clock() - t0))
     return statistics.median(rates)
 
 
@@ -109,7 +113,11 @@ def main():
     p.add_argument("--repetitions", type=int, default=5)
     p.add_argument("--steps", type=int, default=2000, help="vector steps per repetition")
     p.add_argument("--frames", type=int, default=2000)
+    p.add_argument("--cpu", action="store_true", help="per CPU second instead of wall time")
     args = p.parse_args()
+    global CPU
+    CPU = args.cpu
+    print(f"medians of {args.repetitions} repetitions, per {'CPU' if CPU else 'wall'} second")
     config = evoball.load_config(args.config)
     with_numpy, alone = bench_vector(config, 64, args.steps, args.repetitions)
     print(f"VectorBackend lut, 64 slots, numpy linear controller: {with_numpy / 1e6:.3f} M "

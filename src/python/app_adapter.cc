@@ -69,6 +69,7 @@ ExperimentSetup MakeExperimentSetup(const ConfigSource& source,
   io::ConfigReader root = Load(source);
   ExperimentSetup setup;
   setup.text = root.Dump();
+  setup.source = source;
   if (IsRobotTask(root)) {
     std::unique_ptr<tasks::RobotExperiment> robot =
         io::MakeRobotExperimentWith(root, backend_override);
@@ -121,13 +122,14 @@ tasks::Primitive LoadPrimitive(const std::string& path) {
 struct RunFolderWriter::Impl {
   std::optional<io::RunFolder> folder;
   const ExperimentSetup* setup = nullptr;
+  std::string text;  // config.yaml: the setup's config with the run seed
   io::Provenance provenance;
   std::uint64_t seed = 1;
   int last_checkpoint = -1;
 
   void Checkpoint(const gp::Evolution& evolution) {
     folder->Write(io::kCheckpointFile,
-                  io::EncodeCheckpoint(evolution.generation(), setup->text, evolution.SaveState()));
+                  io::EncodeCheckpoint(evolution.generation(), text, evolution.SaveState()));
     last_checkpoint = evolution.generation();
   }
 };
@@ -137,10 +139,11 @@ RunFolderWriter::RunFolderWriter(const std::string& path, bool force, const Expe
     : impl_(std::make_unique<Impl>()) {
   impl_->setup = &setup;
   impl_->seed = seed;
+  impl_->text = io::LoadResolvedConfig(setup.source.path, setup.source.sets, seed).Dump();
   const std::string name = setup.experiment->name();
   impl_->folder =
       io::RunFolder::Create(path.empty() ? io::DefaultRunFolder(name, seed) : path, force);
-  impl_->folder->Write(io::kConfigFile, setup.text);
+  impl_->folder->Write(io::kConfigFile, impl_->text);
   io::Provenance& p = impl_->provenance;
   p.version = EVOBALL_VERSION;
   p.commit = "python";

@@ -46,6 +46,7 @@ struct ExperimentSetup {
   bool stop_at_max_fitness = true;                ///< the config's stop_at_max_fitness
   int checkpoint_every = 1;                       ///< generations between checkpoints
   std::string text;                               ///< the resolved config (YAML)
+  ConfigSource source;                            ///< where it came from
 };
 
 /// Builds the experiment a config names (robot tasks honour backend_override).
@@ -76,6 +77,7 @@ tasks::Primitive LoadPrimitive(const std::string& path);
 class RunFolderWriter {
  public:
   /// Creates the folder (force: overwrite run files in an existing one); "" = the default name.
+  /// Its config.yaml is the setup's config with `seed` recorded (as `evoball evolve --seed`).
   RunFolderWriter(const std::string& path, bool force, const ExperimentSetup& setup,
                   std::uint64_t seed, int threads);
   ~RunFolderWriter();

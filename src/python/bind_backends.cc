@@ -1,7 +1,6 @@
 // evoball.TrialStart, Observation, Backend (one trial stepped from Python) and VectorBackend
 // (n slots stepped in C++ in one call, without the GIL, over a thread pool).
 
-
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -94,34 +93,45 @@ struct PyVectorBackend {
       : setup(ReadRobotSetup(config.source, backend)) {
     if (n < 1 || n > 1000000) throw InputError("", 0, "n", "must be in [1, 1000000]");
     if (threads < 1 || threads > 1024) throw InputError("", 0, "threads", "must be in [1, 1024]");
-    episodes = std::make_unique<VectorEpisodes>(setup.factory, setup.config.world,
+    episodes = std::make_shared<VectorEpisodes>(setup.factory, setup.config.world,
                                                 setup.config.task.fitness,
                                                 setup.config.task.trials.starts, n, threads);
     commands.assign(2 * static_cast<std::size_t>(n), 3);
+    views = MakeViews();
   }
+
+  // Read-only arrays over the episodes' buffers, made once (the buffers never move). Their
+  // base owns a reference to the episodes, not to this object, so there is no cycle.
+  py::dict MakeViews() {
+    auto* owner = new std::shared_ptr<VectorEpisodes>(episodes);
+    py::capsule base(owner,
+                     [](void* p) { delete static_cast<std::shared_ptr<VectorEpisodes>*>(p); });
+    VectorBuffers& b = episodes->mutable_buffers();
+    const auto n = static_cast<py::ssize_t>(episodes->size());
+    py::dict d;
+    d["ir"] = ReadOnlyView(b.ir.data(), {n, world::kNumIr}, base);
+    d["sensors"] = ReadOnlyView(b.sensors.data(), {n, 3}, base);
+    d["robot"] = ReadOnlyView(b.robot.data(), {n, 3}, base);
+    d["ball"] = ReadOnlyView(b.ball.data(), {n, 2}, base);
+    d["reward"] = ReadOnlyView(b.reward.data(), {n}, base);
+    d["fitness"] = ReadOnlyView(b.fitness.data(), {n}, base);
+    d["terminated"] = ReadOnlyView(reinterpret_cast<bool*>(b.terminated.data()), {n}, base);
+    d["truncated"] = ReadOnlyView(reinterpret_cast<bool*>(b.truncated.data()), {n}, base);
+    d["contacts"] = ReadOnlyView(reinterpret_cast<bool*>(b.contacts.data()), {n, 4}, base);
+    d["steps"] = ReadOnlyView(b.steps.data(), {n}, base);
+    d["episode"] = ReadOnlyView(b.episode.data(), {n}, base);
+    return d;
+  }
+
   RobotSetup setup;
-  std::unique_ptr<VectorEpisodes> episodes;
+  std::shared_ptr<VectorEpisodes> episodes;
   std::vector<std::int32_t> commands;
+  py::dict views;
   std::mutex mutex;
 };
 
-py::dict Arrays(PyVectorBackend& v, py::handle self) {
-  VectorBuffers& b = v.episodes->mutable_buffers();
-  const auto n = static_cast<py::ssize_t>(v.episodes->size());
-  py::dict d;
-  d["ir"] = ReadOnlyView(b.ir.data(), {n, world::kNumIr}, self);
-  d["sensors"] = ReadOnlyView(b.sensors.data(), {n, 3}, self);
-  d["robot"] = ReadOnlyView(b.robot.data(), {n, 3}, self);
-  d["ball"] = ReadOnlyView(b.ball.data(), {n, 2}, self);
-  d["reward"] = ReadOnlyView(b.reward.data(), {n}, self);
-  d["fitness"] = ReadOnlyView(b.fitness.data(), {n}, self);
-  d["terminated"] = ReadOnlyView(reinterpret_cast<bool*>(b.terminated.data()), {n}, self);
-  d["truncated"] = ReadOnlyView(reinterpret_cast<bool*>(b.truncated.data()), {n}, self);
-  d["contacts"] = ReadOnlyView(reinterpret_cast<bool*>(b.contacts.data()), {n, 4}, self);
-  d["steps"] = ReadOnlyView(b.steps.data(), {n}, self);
-  d["episode"] = ReadOnlyView(b.episode.data(), {n}, self);
-  return d;
-}
+// A new dict of the (shared) views: callers may change their dict without affecting others.
+py::dict Arrays(PyVectorBackend& v) { return py::dict(v.views); }
 
 }  // namespace
 
@@ -294,8 +304,7 @@ void BindBackends(py::module_& m) {
            "do not depend on it).")
       .def(
           "reset",
-          [](py::object self, const py::object& seeds, const py::object& starts) {
-            PyVectorBackend& v = self.cast<PyVectorBackend&>();
+          [](PyVectorBackend& v, const py::object& seeds, const py::object& starts) {
             const int n = v.episodes->size();
             std::vector<std::uint64_t> s(static_cast<std::size_t>(n));
             std::vector<std::int32_t> st(static_cast<std::size_t>(n));
@@ -327,7 +336,7 @@ void BindBackends(py::module_& m) {
               std::lock_guard<std::mutex> lock(v.mutex);
               v.episodes->Reset(s, st);
             }
-            return Arrays(v, self);
+            return Arrays(v);
           },
           py::arg("seeds") = py::none(), py::arg("starts") = py::none(),
           "Resets every slot. seeds: n trial seeds, or an int base B (slot i gets "
@@ -336,8 +345,7 @@ void BindBackends(py::module_& m) {
           "arrays dict (see step).")
       .def(
           "step",
-          [](py::object self, const py::array& commands) {
-            PyVectorBackend& v = self.cast<PyVectorBackend&>();
+          [](PyVectorBackend& v, const py::array& commands) {
             const auto n = static_cast<py::ssize_t>(v.episodes->size());
             if (commands.ndim() != 2 || commands.shape(0) != n || commands.shape(1) != 2)
               throw InputError(
@@ -364,7 +372,7 @@ void BindBackends(py::module_& m) {
               std::copy(p, p + 2 * n, v.commands.begin());
               v.episodes->Step(v.commands);
             }
-            return Arrays(v, self);
+            return Arrays(v);
           },
           py::arg("commands"),
           "One control step of every slot. commands: integer array (n, 2) of (left, right) level "

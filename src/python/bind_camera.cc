@@ -1,7 +1,7 @@
 // evoball.Camera: the rendered K213 line camera (render/line_camera.h) from a config's
 // `world:`, `camera:` and `sensors:` sections, frames as uint8 numpy arrays.
 
-
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -24,6 +24,8 @@ namespace {
 constexpr std::uint64_t kRenderKey = 0x52454e44ULL;
 /// Poses over a spinning control step, as `evoball render --spin-dps` uses.
 constexpr int kSpinSubsteps = 21;
+/// Frames rendered between checks for Ctrl-C.
+constexpr py::ssize_t kFramesPerChunk = 256;
 
 struct PyCamera {
   explicit PyCamera(const Config* config)
@@ -143,18 +145,23 @@ void BindCamera(py::module_& m) {
             py::array_t<std::uint8_t> out({count, static_cast<py::ssize_t>(pixels)});
             std::uint8_t* dst = out.mutable_data();
             const double* p = poses.data();
-            {
-              py::gil_scoped_release release;
-              std::lock_guard<std::mutex> lock(cam.mutex);
-              for (py::ssize_t i = 0; i < count; ++i) {
-                const Pose2 pose{p[3 * i], p[3 * i + 1], p[3 * i + 2]};
-                const Vec2 ball = ball_values.empty()
-                                      ? Vec2(0.0, 0.0)
-                                      : Vec2(ball_values[2 * i], ball_values[2 * i + 1]);
-                RenderOne(cam, pose, ball_values.empty() ? nullptr : &ball, spin_dps, l,
-                          seed_values[static_cast<std::size_t>(i)]);
-                std::copy(cam.frame.pixels.begin(), cam.frame.pixels.end(), dst + i * pixels);
+            // chunks without the GIL; Ctrl-C is noticed between them
+            for (py::ssize_t begin = 0; begin < count; begin += kFramesPerChunk) {
+              const py::ssize_t end = std::min(count, begin + kFramesPerChunk);
+              {
+                py::gil_scoped_release release;
+                std::lock_guard<std::mutex> lock(cam.mutex);
+                for (py::ssize_t i = begin; i < end; ++i) {
+                  const Pose2 pose{p[3 * i], p[3 * i + 1], p[3 * i + 2]};
+                  const Vec2 ball = ball_values.empty()
+                                        ? Vec2(0.0, 0.0)
+                                        : Vec2(ball_values[2 * i], ball_values[2 * i + 1]);
+                  RenderOne(cam, pose, ball_values.empty() ? nullptr : &ball, spin_dps, l,
+                            seed_values[static_cast<std::size_t>(i)]);
+                  std::copy(cam.frame.pixels.begin(), cam.frame.pixels.end(), dst + i * pixels);
+                }
               }
+              if (PyErr_CheckSignals() != 0) throw py::error_already_set();
             }
             return out;
           },

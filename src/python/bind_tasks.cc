@@ -2,7 +2,6 @@
 // evoball.Experiment (a config's experiment: evaluate a controller per trial, evolve into a run
 // folder with a progress callback; Ctrl-C stops after the current generation, resumable).
 
-
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -218,7 +217,13 @@ py::dict Evolve(PyExperiment& e, std::optional<std::uint64_t> seed_arg, int thre
         p["mean"] = s.mean;
         p["evaluations"] = s.evaluations;
         p["seconds"] = s.seconds;
-        progress(p);
+        try {
+          progress(p);
+        } catch (py::error_already_set& err) {
+          // Ctrl-C while the callback ran: the same as between generations
+          if (!err.matches(PyExc_KeyboardInterrupt)) throw;
+          interrupted = true;
+        }
       }
       if (PyErr_CheckSignals() != 0) {
         PyErr_Clear();  // Ctrl-C: stop after this generation, like `evoball evolve`

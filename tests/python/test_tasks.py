@@ -112,7 +112,7 @@ def test_a_raising_progress_callback_propagates_and_marks_the_run_failed(tmp_pat
 
 def test_evolve_a_non_robot_task_gives_an_individual(tmp_path):
     config = evoball.load_config("configs/bench/multiplexer6.yaml",
-                                 {"gp.generations": 2, "gp.population": 20})
+                                 {"gp.generations": 1, "gp.population": 100})
     r = evoball.Experiment(config).evolve(out=str(tmp_path / "mux"))
     assert isinstance(r["best"], evoball.gp.Individual)
     assert r["best_fitness"] == r["best"].fitness

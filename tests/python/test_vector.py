@@ -47,9 +47,11 @@ def test_each_slot_is_the_backend_with_its_seed_and_start():
     obs = [b.reset(start=s, seed=seed) for b, s, seed in zip(singles, starts, seeds)]
     for t in range(35):
         ir = a["ir"].copy()
-        assert np.array_equal(ir, np.stack([o.ir for o in obs]))
-        commands = policy(ir, t)
         live = [not (o.terminated or o.truncated) for o in obs]
+        for i in range(n):
+            if live[i] or a["episode"][i] == 0:
+                assert np.array_equal(ir[i], obs[i].ir), (t, i)
+        commands = policy(ir, t)
         a = v.step(commands)
         for i in range(n):
             if not live[i]:

@@ -85,11 +85,10 @@ def main():
         f = evaluate(vector, candidates, num_starts, seed=args.seed * 100003 + g)
         steps += vector.n * vector.max_steps
         best = int(np.argmax(f[1:])) + 1
-        if f[best] >= f[0]:
+        if f[best] >= f[0]:  # ties move the parent (drift over plateaus)
             parent = candidates[best]
-            sigma *= 1.5 ** (1 / 4)  # the 1/5 success rule, per generation
-        else:
-            sigma /= 1.5 ** (1 / 16)
+        # the 1/5 success rule: a strictly better child widens the steps, else they shrink
+        sigma *= 1.5 ** (1 / 4) if f[best] > f[0] else 1.5 ** (-1 / 16)
         if g % 10 == 0 or g == args.generations - 1:
             print(f"generation {g:3d}: parent {f[0]:6.1f}, best child {f[best]:6.1f}, "
                   f"sigma {sigma:.3f}")
@@ -108,7 +107,7 @@ def main():
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, axes = plt.subplots(1, 2, figsize=(10, 4.6), sharey=True)
+    fig, axes = plt.subplots(1, 2, figsize=(10, 5.0), sharey=True)
     for ax, name in zip(axes, ("lut", "bullet")):
         ax.add_patch(plt.Rectangle((0, 0), 0.8, 0.7, fill=False, lw=1.5))
         for k, (robot, ball, fit) in enumerate(results[name]):
@@ -125,7 +124,7 @@ def main():
         ax.legend(fontsize=6, loc="upper right")
     axes[0].set_ylabel("y (m)")
     fig.suptitle(f"(1+{args.lam}) ES, linear controller, {args.generations} generations on lut")
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0, 1, 0.95))
     fig.savefig(args.out, dpi=110)
     print(f"wrote {args.out}")
 
