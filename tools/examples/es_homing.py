@@ -125,7 +125,7 @@ def main():
     axes[0].set_ylabel("y (m)")
     fig.suptitle(f"(1+{args.lam}) ES, linear controller, {args.generations} generations on lut")
     fig.tight_layout(rect=(0, 0, 1, 0.95))
-    fig.savefig(args.out, dpi=110)
+    fig.savefig(args.out, dpi=110, bbox_inches="tight")
     print(f"wrote {args.out}")
 
 
