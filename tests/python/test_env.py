@@ -56,8 +56,9 @@ def check_env(env, steps=300):
     assert all(np.array_equal(a[0], b[0]) and a[1] == b[1] for a, b in zip(*traces))
     with pytest.raises(ValueError):
         env.step(np.array([8, 0]))
-    with pytest.raises(ValueError):
+    with pytest.raises(evoball.InputError) as e:
         env.step(np.array([0.5, 1.0]))
+    assert e.value.key == "action"
     env.close()
 
 

@@ -30,6 +30,13 @@ OBS_SIZE = 11
 LEVELS = 8
 
 
+def _input_error(key, message):
+    """An evoball.InputError without a file (an argument), like the compiled core raises."""
+    error = _core.InputError(f"{key}: {message}")
+    error.file, error.line, error.key, error.message = "", 0, key, message
+    return error
+
+
 def _load(config, overrides=None):
     if isinstance(config, _core.Config):
         return config
@@ -93,7 +100,7 @@ class BallEnv(_Base):
         """One control step with action = (left, right) level indices 0..7."""
         a = np.asarray(action)
         if a.shape != (2,) or a.dtype.kind not in "iu":
-            raise _core.InputError(f"action must be 2 integer levels 0..7, got {action!r}")
+            raise _input_error("action", f"must be 2 integer levels 0..7, got {action!r}")
         o = self._backend.step(int(a[0]), int(a[1]))
         return (self._vector(o), float(o.reward), bool(o.terminated), bool(o.truncated),
                 self._info(o))
