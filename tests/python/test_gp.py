@@ -112,3 +112,20 @@ def test_classifier_language_and_batch_classify():
 def test_module_language_matches_controllers():
     lang = gp.module_language("homing")
     assert lang.num_trees == 6 and "ball" in lang.primitives
+
+
+def test_ctrl_c_interrupts_run():
+    import _thread
+
+    calls = []
+
+    def fitness(individual):
+        calls.append(1)
+        if len(calls) == 30:
+            _thread.interrupt_main()  # what Ctrl-C does
+        return hits(individual)
+
+    e = gp.Evolution({"population": 24, "generations": 1000}, language(), fitness)
+    with pytest.raises(KeyboardInterrupt):
+        e.run()
+    assert e.generation < 10
