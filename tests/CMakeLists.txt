@@ -13,7 +13,7 @@ function(evoball_test name)
 endfunction()
 
 foreach(layer core gp world sim/lut sim/bullet sim render vision tasks config io app report dist cli
-              bench/support)
+              python bench/support)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

@@ -2,8 +2,8 @@
 // still and while spinning (motion blur), and images per second for dataset-style rendering
 // (random pose, ball and light each frame). Each figure is the median of --repetitions runs;
 // wall and CPU time are both given (CPU time is steadier on a shared machine). LP_NUM_THREADS is
-// 0 unless the user set it (main.cc). --gl picks the renderer (osmesa, egl, raycast, auto, or all: every
-// renderer available here, one after the other, then a side-by-side table of frames per CPU
+// 0 unless the user set it (main.cc). --gl picks the renderer (osmesa, egl, raycast, auto, or all:
+// every renderer available here, one after the other, then a side-by-side table of frames per CPU
 // second with the ratios to OSMesa). The ray caster runs --raycast-factor times as many frames.
 
 #include <fmt/core.h>
@@ -146,7 +146,6 @@ int Run(const BenchRenderOptions& o) {
   if (o.frames < 1) throw InputError("", 0, "--frames", "must be at least 1");
   if (o.repetitions < 1) throw InputError("", 0, "--repetitions", "must be at least 1");
   if (o.raycast_factor < 1) throw InputError("", 0, "--raycast-factor", "must be at least 1");
-  setenv("LP_NUM_THREADS", "0", 0);
   if (o.gl == "all") {
     std::vector<Result> results;
     for (render::GlBackend b :
