@@ -13,6 +13,7 @@
 
 #include "cli/command.h"
 #include "core/error.h"
+#include "core/thread_pool.h"
 #include "io/bullet_config.h"
 #include "io/config_reader.h"
 #include "io/files.h"
@@ -92,6 +93,7 @@ double StepsPerCpuSecond(world::Backend& b, const world::TrialStart& start, worl
 }
 
 void Run(const BenchBulletOptions& o, int* exit_status) {
+  CheckThreadCount(o.threads, "--threads");
   const sim::BulletParams params = LoadParams(o);
   std::string which;
   const auto model = LoadModel(o, &which);

@@ -12,6 +12,7 @@
 #include "cli/build_info.h"
 #include "cli/command.h"
 #include "core/error.h"
+#include "core/thread_pool.h"
 #include "io/dataset_io.h"
 #include "render/factory.h"
 #include "vision/camera_renderer.h"
@@ -33,7 +34,7 @@ double Seconds(std::chrono::steady_clock::time_point since) {
 }
 
 int RunDataset(const DatasetOptions& o) {
-  if (o.threads < 1) throw InputError("--threads", 0, "", "must be at least 1");
+  CheckThreadCount(o.threads, "--threads");
   const vision::DatasetConfig config = io::LoadDatasetConfig(o.config, o.sets);
   const world::WorldParams world;
   const auto t0 = std::chrono::steady_clock::now();

@@ -52,9 +52,11 @@ int RunMpi(const EvolveOptions& o, const std::vector<std::string>& argv) {
   m.config_path = o.config;
   m.sets = o.sets;
   if (o.seed_given) m.seed = o.seed;
+  if (o.threads != 0) CheckThreadCount(o.threads, "--threads");
   m.threads = o.threads > 0 ? o.threads
-                            : std::max(1, static_cast<int>(std::thread::hardware_concurrency()) /
-                                              std::max(1, session.size()));
+                            : std::clamp(static_cast<int>(std::thread::hardware_concurrency()) /
+                                             std::max(1, session.size()),
+                                         1, kMaxThreads);
   m.out = o.out;
   m.resume = o.resume;
   m.force = o.force;
@@ -92,6 +94,7 @@ extern "C" void OnInterrupt(int) {
 
 int RunEvolve(const EvolveOptions& o, const std::vector<std::string>& argv) {
   const bool resuming = !o.resume.empty();
+  if (o.threads != 0) CheckThreadCount(o.threads, "--threads");
   if (!resuming && o.config.empty())
     throw InputError("", 0, "CONFIG", "evolve needs a CONFIG.yaml (or --resume DIR)");
   const std::optional<std::uint64_t> seed_flag =
@@ -125,9 +128,10 @@ int RunEvolve(const EvolveOptions& o, const std::vector<std::string>& argv) {
   const io::RunConfig run = io::ReadRunConfig(*root);
   root->Finish();
 
-  const int threads = o.threads > 0
-                          ? o.threads
-                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int threads =
+      o.threads > 0
+          ? o.threads
+          : std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, kMaxThreads);
   ThreadPool pool(threads);
   const auto primitives = experiment->primitives();
   gp::Evolution evolution(experiment->gp_params(), primitives, experiment->MakeFitness(pool.size()),
@@ -280,8 +284,9 @@ EVOBALL_REGISTER_COMMAND(10, [](CLI::App& app, int* exit_status) {
                                       "Run seed (overrides the config's `seed`, default 1)")
                           ->check(NonNegativeInteger())
                           ->type_name("N");
-  sub->add_option("--threads", options->threads,
-                  "Worker threads (default: all hardware threads; results do not depend on it)")
+  sub->add_option(
+         "--threads", options->threads,
+         "Worker threads, at most 256 (default: all hardware threads; results do not depend on it)")
       ->check(NonNegativeInteger())
       ->type_name("N");
   CLI::Option* out =

@@ -99,7 +99,7 @@ nlohmann::ordered_json Report(const vision::TrainConfig& c, const vision::TrainR
 }
 
 int RunTrain(const TrainOptions& o) {
-  if (o.threads < 1) throw InputError("--threads", 0, "", "must be at least 1");
+  CheckThreadCount(o.threads, "--threads");
   std::vector<std::string> sets = o.sets;
   if (o.seed) sets.push_back(fmt::format("seed={}", *o.seed));
   const vision::TrainConfig config = io::LoadTrainConfig(o.config, sets);

@@ -4,8 +4,16 @@
 
 namespace evoball {
 
+void CheckThreadCount(int threads, const std::string& where) {
+  if (threads < 1 || threads > kMaxThreads)
+    throw InputError(where, 0, "",
+                     "must be between 1 and " + std::to_string(kMaxThreads) + " (threads), got " +
+                         std::to_string(threads));
+}
+
 ThreadPool::ThreadPool(int threads) {
-  EVOBALL_CHECK(threads >= 1, "a thread pool needs at least one thread");
+  EVOBALL_CHECK(threads >= 1 && threads <= kMaxThreads,
+                "a thread pool needs 1 to kMaxThreads threads");
   for (int w = 1; w < threads; ++w) workers_.emplace_back([this, w] { WorkerLoop(w); });
 }
 
@@ -43,14 +51,14 @@ void ThreadPool::WorkerLoop(int worker) {
       wake_.wait(lock, [&] { return stop_ || epoch_ != seen; });
       if (stop_) return;
       seen = epoch_;
-      ++busy_;
     }
     RunItems(worker);
+    bool last;
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      --busy_;
+      last = --pending_ == 0;
     }
-    done_.notify_all();
+    if (last) done_.notify_all();
   }
 }
 
@@ -66,14 +74,17 @@ void ThreadPool::ParallelFor(std::size_t n, const std::function<void(std::size_t
     job_size_ = n;
     next_ = 0;
     error_ = nullptr;
+    pending_ = static_cast<int>(workers_.size());
     ++epoch_;
   }
   wake_.notify_all();
   RunItems(0);
   std::exception_ptr error;
   {
+    // every worker checks in for every job, even one that woke after the items ran out, so
+    // that none can touch the job (or the error) once this call has returned.
     std::unique_lock<std::mutex> lock(mutex_);
-    done_.wait(lock, [&] { return busy_ == 0; });
+    done_.wait(lock, [&] { return pending_ == 0; });
     job_ = nullptr;
     error = error_;
     error_ = nullptr;

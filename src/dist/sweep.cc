@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "core/error.h"
+#include "core/thread_pool.h"
 #include "io/config_reader.h"
 #include "io/files.h"
 #include "io/run_folder.h"
@@ -91,7 +92,8 @@ SweepPlan ReadSweepPlan(const std::string& path) {
   root.Read("threads", &plan.threads);
   root.Finish();
   root.Require(!configs.empty(), "configs", "needs at least one config");
-  root.Require(plan.threads >= 1, "threads", "must be at least 1");
+  root.Require(plan.threads >= 1 && plan.threads <= kMaxThreads, "threads",
+               "must be between 1 and " + std::to_string(kMaxThreads));
   if (!seed_range.empty()) {
     root.Require(seeds.empty(), "seed_range", "give seeds or seed_range, not both");
     root.Require(seed_range.size() == 2 && seed_range[0] >= 0 && seed_range[0] <= seed_range[1],

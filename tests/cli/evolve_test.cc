@@ -185,6 +185,7 @@ TEST_F(EvolveTest, BadInputExitsTwoNamingFileLineAndKeyAndWritesNothing) {
       {{"evolve", kConfig, "--out", out, "--set", "novalue"}, {"--set", "novalue"}},
       {{"evolve", dir_ / "missing.yaml", "--out", out}, {"missing.yaml"}},
       {{"evolve", kConfig, "--out", out, "--threads", "-1"}, {"--threads"}},
+      {{"evolve", kConfig, "--out", out, "--threads", "100000"}, {"--threads", "256", "100000"}},
       {{"evolve", kConfig, "--out", out, "--bogus"}, {"--bogus"}},
       {{"evolve", kConfig, "--seed", "-4", "--out", out}, {"--seed"}},
       {{"evolve", "--out", out}, {"CONFIG"}},

@@ -112,8 +112,9 @@ world::TrialStart RandomNearStart(const world::WorldParams& w, Rng& rng) {
 RobustnessReport RunRobustness(const BulletParams& params,
                                std::shared_ptr<const world::RobotModel> model,
                                const RobustnessOptions& o) {
-  if (o.trials < 0 || o.steps < 0 || o.threads < 1)
-    throw InputError("bullet robustness: trials and steps must be >= 0 and threads >= 1");
+  if (o.trials < 0 || o.steps < 0)
+    throw InputError("bullet robustness: trials and steps must be >= 0");
+  CheckThreadCount(o.threads, "bullet robustness: threads");
   ThreadPool pool(o.threads);
   // Two backends per worker: even trials in thesis mode, odd ones in physics mode.
   std::vector<std::unique_ptr<BulletBackend>> thesis, physics;
