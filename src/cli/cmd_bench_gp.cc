@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "cli/command.h"
+#include "core/statistics.h"
 #include "gp/languages.h"
 #include "gp/workloads.h"
 
@@ -35,12 +36,6 @@ double WallSeconds() {
   timespec ts;
   clock_gettime(CLOCK_MONOTONIC, &ts);
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 struct Rate {

@@ -12,6 +12,7 @@
 
 #include "cli/command.h"
 #include "core/error.h"
+#include "core/statistics.h"
 #include "io/lut_config.h"
 #include "io/sensor_tables.h"
 #include "sim/lut/factory.h"
@@ -36,9 +37,8 @@ double MedianStepsPerSecond(world::Backend& backend, const BenchOptions& o) {
     const std::chrono::duration<double> dt = std::chrono::steady_clock::now() - t0;
     rates.push_back(static_cast<double>(o.steps) / dt.count());
   }
-  std::sort(rates.begin(), rates.end());
   if (sink == 12345.678) fmt::print(" ");  // keeps the runs observable
-  return rates[rates.size() / 2];
+  return Median(rates);
 }
 
 EVOBALL_REGISTER_COMMAND(210, [](CLI::App& app, int* exit_status) {

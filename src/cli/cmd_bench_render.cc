@@ -17,6 +17,7 @@
 
 #include "cli/command.h"
 #include "core/error.h"
+#include "core/statistics.h"
 #include "render/factory.h"
 #include "render/line_camera.h"
 
@@ -50,9 +51,7 @@ Timing Measure(int frames, int repetitions, F&& frame) {
     wall.push_back(1e6 * (Seconds(CLOCK_MONOTONIC) - w0) / frames);
     cpu.push_back(1e6 * (Seconds(CLOCK_THREAD_CPUTIME_ID) - c0) / frames);
   }
-  std::sort(wall.begin(), wall.end());
-  std::sort(cpu.begin(), cpu.end());
-  return {wall[wall.size() / 2], cpu[cpu.size() / 2]};
+  return {Median(wall), Median(cpu)};
 }
 
 // Benchmarks one camera; returns false (after a message) when it cannot be made.

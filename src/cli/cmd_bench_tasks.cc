@@ -14,6 +14,7 @@
 
 #include "cli/command.h"
 #include "core/rng.h"
+#include "core/statistics.h"
 #include "gp/evolution.h"
 #include "gp/operators.h"
 #include "io/config_reader.h"
@@ -40,12 +41,6 @@ double ThreadCpuSeconds() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 /// Steps per second of controller on backend, restarting trials at 200 steps or termination.

@@ -17,6 +17,7 @@
 
 #include "cli/command.h"
 #include "core/error.h"
+#include "core/statistics.h"
 #include "gp/languages.h"
 #include "io/dataset_io.h"
 #include "io/sensor_file.h"
@@ -60,9 +61,7 @@ Timing Measure(int repetitions, F&& run) {
     wall.push_back(Seconds(CLOCK_MONOTONIC) - w0);
     cpu.push_back(Seconds(CLOCK_PROCESS_CPUTIME_ID) - c0);
   }
-  std::sort(wall.begin(), wall.end());
-  std::sort(cpu.begin(), cpu.end());
-  return {wall[wall.size() / 2], cpu[cpu.size() / 2]};
+  return {Median(wall), Median(cpu)};
 }
 
 void Row(const std::string& what, const Timing& t, double count, const char* unit) {

@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "core/rng.h"
+#include "core/statistics.h"
 #include "gp/operators.h"
 #include "gp/sexpr.h"
 
@@ -347,7 +348,7 @@ void Evolution::RecordStats(int generation, std::int64_t evaluations, double sec
     const std::size_t n = sorted.size();
     s.best = sorted.back();
     s.worst = sorted.front();
-    s.median = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+    s.median = SortedMedian(sorted);
     double sum = 0.0;
     for (double v : f) sum += v;  // population order: deterministic
     s.mean = sum / static_cast<double>(n);

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/rng.h"
+#include "core/statistics.h"
 
 namespace evoball::tasks {
 namespace {
@@ -89,8 +90,7 @@ double CombineFitness(Combination combination, const std::vector<double>& fitnes
     case Combination::kMedian: {
       scratch->assign(fitnesses.begin(), fitnesses.end());
       std::sort(scratch->begin(), scratch->end());
-      const std::size_t n = scratch->size();
-      return n % 2 == 1 ? (*scratch)[n / 2] : 0.5 * ((*scratch)[n / 2 - 1] + (*scratch)[n / 2]);
+      return SortedMedian(*scratch);
     }
     case Combination::kMean:
     default: {

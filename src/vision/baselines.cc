@@ -6,7 +6,7 @@
 #include <opencv2/ml.hpp>
 
 #include "core/error.h"
-#include "vision/stats.h"
+#include "core/statistics.h"
 
 namespace evoball::vision {
 namespace {
@@ -33,7 +33,7 @@ std::vector<double> Predict(const cv::Ptr<cv::ml::StatModel>& model, const cv::M
 
 double Score(const std::vector<double>& predicted, const std::vector<double>& target,
              bool classify) {
-  if (!classify) return RankCorrelation(predicted, target);
+  if (!classify) return SpearmanRho(predicted, target);
   if (target.empty()) return 0.0;
   int correct = 0;
   for (std::size_t i = 0; i < target.size(); ++i)

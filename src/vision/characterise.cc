@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "core/error.h"
-#include "vision/stats.h"
+#include "core/statistics.h"
 #include "world/visibility.h"
 
 namespace evoball::vision {
@@ -125,7 +125,7 @@ Characterisation Characterise(const Sensor& sensor, const Dataset& dataset,
   c.kind = sensor.kind;
   c.images = static_cast<int>(split->indices.size());
   c.overall = detector ? static_cast<double>(correct_all) / c.images
-                       : std::abs(RankCorrelation(raw_all, target_all));
+                       : std::abs(SpearmanRho(raw_all, target_all));
 
   // Fallbacks for unobserved classes: the mean (or distribution) over observed classes with the
   // same ball / goal presence, else over everything.
@@ -218,7 +218,7 @@ Characterisation Characterise(const Sensor& sensor, const Dataset& dataset,
     for (const FactorTest* t : sig) {
       if (static_cast<int>(a.factors.size()) >= options.max_dims) break;
       if (!a.factors.empty() &&
-          std::abs(RankCorrelation(values_of(a.factors[0]), values_of(t->factor))) >
+          std::abs(SpearmanRho(values_of(a.factors[0]), values_of(t->factor))) >
               options.max_axis_correlation)
         continue;
       a.factors.push_back(t->factor);

@@ -8,9 +8,9 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/statistics.h"
 #include "gp/evolution.h"
 #include "vision/image_batch.h"
-#include "vision/stats.h"
 
 namespace evoball::vision {
 namespace {
@@ -66,7 +66,7 @@ class Scorer {
     for (std::size_t i = 0; i < n; ++i) s.raw[i] = std::isnan(s.out[i]) ? 0.0 : s.out[i];
     TieAveragedRanks(s.raw, s.ranks, s.order);
     // A monotone decreasing output is as good as an increasing one (section 6.3).
-    return std::abs(Pearson(s.ranks, target_ranks_));
+    return std::abs(PearsonR(s.ranks, target_ranks_));
   }
 
   // Which images a tree gets wrong (detectors), into wrong (size n).
@@ -216,7 +216,7 @@ double ScoreSensor(const Sensor& sensor, const Dataset& dataset, const SensorDat
   if (!IsDetector(sensor.kind)) {
     for (double& v : raw)
       if (std::isnan(v)) v = 0.0;
-    return std::abs(RankCorrelation(raw, data.targets));
+    return std::abs(SpearmanRho(raw, data.targets));
   }
   int correct = 0;
   for (std::size_t k = 0; k < raw.size(); ++k)
