@@ -11,6 +11,10 @@ endif()
 
 option(EVOBALL_WERROR "Treat warnings as errors" OFF)
 option(EVOBALL_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(EVOBALL_TSAN "Build with ThreadSanitizer" OFF)
+if(EVOBALL_SANITIZE AND EVOBALL_TSAN)
+  message(FATAL_ERROR "EVOBALL_SANITIZE and EVOBALL_TSAN exclude each other")
+endif()
 option(EVOBALL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(EVOBALL_BUILD_BENCH "Build the Google Benchmark programs" ON)
 set(MPI_CXX_SKIP_MPICXX ON)  # the C API only; the deprecated C++ bindings are not used
