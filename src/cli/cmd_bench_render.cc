@@ -18,6 +18,7 @@
 
 #include "cli/command.h"
 #include "core/error.h"
+#include "core/statistics.h"
 #include "render/factory.h"
 #include "render/line_camera.h"
 
@@ -52,9 +53,7 @@ Timing Measure(int frames, int repetitions, F&& frame) {
     wall.push_back(1e6 * (Seconds(CLOCK_MONOTONIC) - w0) / frames);
     cpu.push_back(1e6 * (Seconds(CLOCK_THREAD_CPUTIME_ID) - c0) / frames);
   }
-  std::sort(wall.begin(), wall.end());
-  std::sort(cpu.begin(), cpu.end());
-  return {wall[wall.size() / 2], cpu[cpu.size() / 2]};
+  return {Median(wall), Median(cpu)};
 }
 
 struct Result {

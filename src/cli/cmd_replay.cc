@@ -64,8 +64,6 @@ int RunReplay(const ReplayCliOptions& o) {
   // Checks the page data before the (slow) rendering.
   report::ReplayViewerHtml(tracks, scene.world, page);
   if (!o.no_camera) {
-    setenv("LP_NUM_THREADS", "0", 0);  // llvmpipe on the calling thread: fastest for tiny images
-    report::ReplayRenderOptions render;
     report::ReplayRenderOptions render;
     render.motion = !o.still && scene.camera.motion_blur;
     render.seed = o.seed;

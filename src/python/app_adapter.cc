@@ -3,19 +3,21 @@
 #include <optional>
 #include <utility>
 
-#include "core/error.h"
-#include "io/best_file.h"
-#include "io/checkpoint.h"
-#include "config/config_reader.h"
+#include "app/backend_setup.h"
+#include "io/primitive_file.h"
 #include "app/experiment_factory.h"
-#include "io/files.h"
+#include "config/config_reader.h"
 #include "config/gp_config.h"
 #include "config/render_config.h"
 #include "config/run_config.h"
-#include "io/run_folder.h"
 #include "config/sensor_source_config.h"
 #include "config/task_config.h"
 #include "config/world_config.h"
+#include "core/error.h"
+#include "io/best_file.h"
+#include "io/checkpoint.h"
+#include "io/files.h"
+#include "io/run_folder.h"
 
 #ifndef EVOBALL_VERSION
 #define EVOBALL_VERSION "unknown"

@@ -11,7 +11,7 @@
 #include "io/dataset_io.h"
 #include "io/files.h"
 #include "io/sensor_file.h"
-#include "test_dir.h"
+#include "support/test_dir.h"
 #include "vision/characterise.h"
 #include "vision/train.h"
 

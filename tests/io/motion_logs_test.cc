@@ -7,7 +7,7 @@
 #include "core/error.h"
 #include "config/bullet_config.h"
 #include "config/config_reader.h"
-#include "test_dir.h"
+#include "support/test_dir.h"
 
 namespace evoball::io {
 namespace {
@@ -88,9 +88,9 @@ TEST(MotionLogs, BallFitYamlIsABulletSectionTheBackendReads) {
   fit.restitution = {0.74, 0.72, 0.76, 8};
   fit.floor_friction = {0.49, 0.47, 0.51, 6};
   const std::string yaml = FormatBallFitYaml(fit, 0.6, "fitted by a test", "roll.csv");
-  ConfigReader root = ConfigReader::FromString(yaml, "ball.yaml");
-  ConfigReader section = root.Child("bullet", true);
-  const sim::BulletParams p = ReadBulletParams(section);
+  config::ConfigReader root = config::ConfigReader::FromString(yaml, "ball.yaml");
+  config::ConfigReader section = root.Child("bullet", true);
+  const sim::BulletParams p = config::ReadBulletParams(section);
   EXPECT_DOUBLE_EQ(p.ball_rolling_resistance, 0.021);
   EXPECT_DOUBLE_EQ(p.ball_wall_restitution, 0.74);
   EXPECT_DOUBLE_EQ(p.ball_floor_friction, 0.49);
@@ -99,9 +99,9 @@ TEST(MotionLogs, BallFitYamlIsABulletSectionTheBackendReads) {
   // Without bounces or sliding starts those keys keep the backend's defaults.
   fit.restitution = {};
   fit.floor_friction = {};
-  ConfigReader root2 = ConfigReader::FromString(FormatBallFitYaml(fit, 0.6, "p", "r"), "b.yaml");
-  ConfigReader section2 = root2.Child("bullet", true);
-  EXPECT_DOUBLE_EQ(ReadBulletParams(section2).ball_wall_restitution,
+  config::ConfigReader root2 = config::ConfigReader::FromString(FormatBallFitYaml(fit, 0.6, "p", "r"), "b.yaml");
+  config::ConfigReader section2 = root2.Child("bullet", true);
+  EXPECT_DOUBLE_EQ(config::ReadBulletParams(section2).ball_wall_restitution,
                    sim::BulletParams{}.ball_wall_restitution);
   fit.restitution = {1.3, 1.2, 1.4, 3};
   EXPECT_THROW(FormatBallFitYaml(fit, 0.6, "p", "r"), InputError);
