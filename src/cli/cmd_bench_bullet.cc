@@ -18,6 +18,7 @@
 #include "config/lut_config.h"
 #include "config/project_path.h"
 #include "core/error.h"
+#include "core/thread_pool.h"
 #include "io/files.h"
 #include "sim/bullet/factory.h"
 #include "sim/bullet/robustness.h"
@@ -94,6 +95,7 @@ double StepsPerCpuSecond(world::Backend& b, const world::TrialStart& start, worl
 }
 
 void Run(const BenchBulletOptions& o, int* exit_status) {
+  CheckThreadCount(o.threads, "--threads");
   const sim::BulletParams params = LoadParams(o);
   std::string which;
   const auto model = LoadModel(o, &which);
