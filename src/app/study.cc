@@ -1,0 +1,235 @@
+#include "app/study.h"
+
+#include <fmt/core.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <mutex>
+#include <optional>
+
+#include "app/backend_setup.h"
+#include "config/config_reader.h"
+#include "config/lut_config.h"
+#include "config/run_config.h"
+#include "core/error.h"
+#include "core/hash.h"
+#include "core/rng.h"
+#include "core/thread_pool.h"
+#include "io/files.h"
+#include "io/primitive_file.h"
+#include "tasks/behaviour.h"
+#include "tasks/fitness.h"
+#include "tasks/hierarchy.h"
+#include "tasks/robot_experiment.h"
+
+namespace evoball::app {
+namespace {
+
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+
+std::string HashText(std::string_view text) {
+  Fnv1a h;
+  h.Add(text);
+  return fmt::format("{:016x}", h.value());
+}
+
+// the value of one metric of a trial.
+double MetricValue(const std::string& name, tasks::Task task, const tasks::TrialRecord& r,
+                   const tasks::BehaviourMetrics& b) {
+  if (name == "fitness") return r.outcome.fitness;
+  if (name == "success") return tasks::Succeeded(task, r.outcome) ? 1.0 : 0.0;
+  if (name == "steps") return b.steps;
+  if (name == "steps_to_ball") return b.steps_to_ball;
+  if (name == "ball_revolutions") return b.ball_revolutions;
+  if (name == "spins") return b.spins;
+  if (name == "spins_per_revolution") return b.spins_per_revolution;
+  if (name == "steps_per_revolution") return b.steps_per_revolution;
+  if (name == "ball_path_m") return b.ball_path_m;
+  if (name == "straightness") return b.straightness;
+  if (name == "ball_speed_mps") return b.ball_speed_mps;
+  if (name == "scored") return b.scored ? 1.0 : 0.0;
+  if (name == "steps_to_score") return b.steps_to_score;
+  return kNan;
+}
+
+// the table and sensor files a resolved config names, each with its hash.
+std::vector<std::pair<std::string, std::string>> HashInputs(const std::string& resolved,
+                                                            const std::string& name) {
+  std::vector<std::pair<std::string, std::string>> files;
+  config::ConfigReader root = config::ConfigReader::FromString(resolved, name);
+  auto add = [&](const std::string& path) {
+    if (path.empty() || !io::FileExists(path)) return;
+    for (const auto& f : files)
+      if (f.first == path) return;
+    files.emplace_back(path, HashText(io::ReadFile(path)));
+  };
+  config::TablePaths tables;
+  for (const std::string& p : {tables.ir_wall, tables.ir_ball, tables.ir_noise, tables.odometry})
+    if (!root.Has("tables")) add(p);
+  for (const char* section : {"tables", "sensor_tables", "sensors"}) {
+    if (!root.Has(section)) continue;
+    config::ConfigReader s = root.Child(section);
+    for (const std::string& key : s.Keys()) {
+      std::string value;
+      try {
+        s.Read(key, &value);
+      } catch (const InputError&) {
+        continue;  // not a scalar: names no file
+      }
+      add(value);
+      add("data/sensors/trained/" + value + ".yaml");
+    }
+  }
+  return files;
+}
+
+}  // namespace
+
+struct Study::Impl {
+  struct Level {
+    std::unique_ptr<tasks::RobotExperiment> experiment;
+    std::string resolved;
+  };
+  std::vector<std::vector<Level>> levels;  // per condition
+};
+
+Study::Study(const std::string& study_file, const std::string& commit)
+    : plan_(io::ReadStudyPlan(study_file)), impl_(std::make_unique<Impl>()) {
+  provenance_.commit = commit;
+  provenance_.evaluation_seed = DeriveSeed(plan_.seed, {io::kStudySeedKey});
+  if (provenance_.evaluation_seed < (std::uint64_t{1} << 32))
+    throw InputError(study_file, 0, "trials.seed",
+                     "this seed's evaluation seed is below 2^32 and could equal a run seed: "
+                     "choose another");
+  for (int c = 0; c < static_cast<int>(plan_.conditions.size()); ++c) {
+    impl_->levels.emplace_back();
+    for (int l = 0; l < static_cast<int>(plan_.levels[static_cast<std::size_t>(c)].size()); ++l) {
+      const std::vector<std::string> sets = plan_.CellSets({0, c, l});
+      config::ConfigReader root = config::LoadResolvedConfig(plan_.config, sets, std::nullopt);
+      Impl::Level level;
+      level.resolved = root.Dump();
+      level.experiment =
+          MakeRobotExperimentWith(root, plan_.conditions[static_cast<std::size_t>(c)].backend);
+      root.Finish();
+      const std::string task = level.experiment->config().kind.name;
+      if (provenance_.task.empty()) provenance_.task = task;
+      if (provenance_.task != task)
+        throw InputError(study_file, 0, "conditions",
+                         "condition '" + plan_.conditions[static_cast<std::size_t>(c)].name +
+                             "' runs task " + task + ", the others " + provenance_.task);
+      io::StudyProvenance::Resolved r;
+      r.condition = c;
+      r.level = l;
+      r.config_hash = HashText(level.resolved);
+      r.files = HashInputs(level.resolved, plan_.config);
+      provenance_.resolved.push_back(std::move(r));
+      impl_->levels.back().push_back(std::move(level));
+    }
+  }
+  // every controller must load in the task's language before anything runs.
+  const tasks::RobotTaskConfig& config = impl_->levels[0][0].experiment->config();
+  const int trees = config.kind.hierarchical
+                        ? tasks::ArbitratorTrees(static_cast<int>(config.children.size()))
+                        : tasks::kMotorTrees;
+  for (const std::string& c : plan_.controllers)
+    (void)io::LoadPrimitiveFile(c, config.kind.module, trees);
+}
+
+Study::~Study() = default;
+
+const std::string& Study::ResolvedConfig(int c, int l) const {
+  return impl_->levels[static_cast<std::size_t>(c)][static_cast<std::size_t>(l)].resolved;
+}
+
+void Study::RunCells(const std::string& out, int threads,
+                     const std::function<void(const StudyProgress&)>& progress) {
+  std::vector<int> pending;
+  const int total = static_cast<int>(plan_.cells.size());
+  for (int i = 0; i < total; ++i)
+    if (!io::FileExists(io::StudyCellPath(out, i))) pending.push_back(i);
+  StudyProgress p;
+  p.cells_total = total;
+  p.cells_done = total - static_cast<int>(pending.size());
+  p.cells_pending = static_cast<int>(pending.size());
+  std::mutex mutex;
+  const auto start = std::chrono::steady_clock::now();
+  ThreadPool pool(threads);
+  pool.ParallelFor(pending.size(), [&](std::size_t item, int) {
+    const int index = pending[item];
+    const io::StudyCell& cell = plan_.cells[static_cast<std::size_t>(index)];
+    tasks::RobotExperiment& experiment = *impl_
+                                              ->levels[static_cast<std::size_t>(cell.condition)]
+                                                      [static_cast<std::size_t>(cell.level)]
+                                              .experiment;
+    const tasks::RobotTaskConfig& config = experiment.config();
+    const int trees = config.kind.hierarchical
+                          ? tasks::ArbitratorTrees(static_cast<int>(config.children.size()))
+                          : tasks::kMotorTrees;
+    const tasks::Primitive primitive = io::LoadPrimitiveFile(
+        plan_.controllers[static_cast<std::size_t>(cell.controller)], config.kind.module, trees);
+    std::vector<tasks::TrialRecord> records;
+    experiment.EvaluateRecorded(*primitive.individual, provenance_.evaluation_seed, &records,
+                                nullptr);
+    std::vector<io::StudyTrial> trials;
+    for (const tasks::TrialRecord& r : records) {
+      const tasks::BehaviourMetrics b =
+          tasks::ComputeBehaviour(r, config.world.robot.control_step_s);
+      io::StudyTrial t;
+      t.trial = r.trial;
+      t.start = r.start;
+      t.repeat = r.repeat;
+      t.seed = r.seed;
+      for (const std::string& m : plan_.metrics)
+        t.values.push_back(MetricValue(m, config.kind.task, r, b));
+      trials.push_back(std::move(t));
+    }
+    io::WriteFileAtomic(
+        io::StudyCellPath(out, index),
+        io::StudyTrialsHeader(plan_) + io::FormatStudyTrialRows(plan_, index, trials));
+    std::lock_guard<std::mutex> lock(mutex);
+    ++p.cells_done;
+    --p.cells_pending;
+    ++p.cells_run;
+    p.trials_run += static_cast<int>(trials.size());
+    p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (progress) progress(p);
+  });
+}
+
+std::vector<std::vector<io::StudyTrial>> Study::LoadCells(const std::string& out) const {
+  std::vector<std::vector<io::StudyTrial>> cells;
+  for (int i = 0; i < static_cast<int>(plan_.cells.size()); ++i) {
+    const std::string path = io::StudyCellPath(out, i);
+    cells.push_back(io::ParseStudyCellFile(plan_, i, io::ReadFile(path), path));
+  }
+  return cells;
+}
+
+void PrepareStudyFolder(const Study& study, const std::string& out, bool resume) {
+  const std::string lock = out + "/study.lock";
+  const std::string fingerprint = io::StudyFingerprint(study.plan());
+  const io::PathState state = io::InspectPath(out);
+  if (state == io::PathState::kNotADirectory)
+    throw InputError("--out", 0, "", "'" + out + "' is not a directory");
+  if (state == io::PathState::kNonEmptyDirectory) {
+    if (!resume)
+      throw InputError("--out", 0, "",
+                       "'" + out + "' is not empty (use --resume to continue a study)");
+    if (!io::FileExists(lock) || io::ReadFile(lock) != fingerprint)
+      throw InputError(lock, 0, "",
+                       "'" + out + "' holds another study (or none): its study.lock differs");
+  }
+  io::EnsureDirectory(out + "/cells");
+  io::EnsureDirectory(out + "/configs");
+  for (int c = 0; c < static_cast<int>(study.plan().conditions.size()); ++c)
+    for (int l = 0; l < static_cast<int>(study.plan().levels[static_cast<std::size_t>(c)].size());
+         ++l)
+      io::WriteFileAtomic(fmt::format("{}/configs/{}-{}.yaml", out,
+                                      study.plan().conditions[static_cast<std::size_t>(c)].name, l),
+                          study.ResolvedConfig(c, l));
+  io::WriteFileAtomic(lock, fingerprint);
+}
+
+}  // namespace evoball::app

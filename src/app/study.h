@@ -1,0 +1,63 @@
+#pragma once
+/// @file `evoball study`: builds every condition level's experiment from the study file, runs
+/// the cells (controller x condition x level) over a thread pool, writes each finished cell
+/// atomically to DIR/cells/ and reads the cells back (docs/studies.md).
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "io/study_file.h"
+
+namespace evoball::app {
+
+/// Progress after a finished cell.
+struct StudyProgress {
+  int cells_done = 0;     ///< cells finished (including those found on --resume)
+  int cells_total = 0;    ///< cells of the study
+  int cells_run = 0;      ///< cells run by this process
+  int trials_run = 0;     ///< trials run by this process
+  double seconds = 0.0;   ///< wall time of this process so far (s)
+  int cells_pending = 0;  ///< cells this process still has to run
+};
+
+/// A study ready to run: its plan, one experiment per condition level, its provenance.
+class Study {
+ public:
+  /// Reads the study file and builds (and so validates) every condition level's experiment;
+  /// InputError (file, line, key) before anything runs or is written. commit goes into the
+  /// provenance.
+  Study(const std::string& study_file, const std::string& commit);
+  ~Study();
+  Study(const Study&) = delete;
+  Study& operator=(const Study&) = delete;
+
+  /// The expanded plan.
+  const io::StudyPlan& plan() const { return plan_; }
+  /// Commit, resolved-config and file hashes, the evaluation seed.
+  const io::StudyProvenance& provenance() const { return provenance_; }
+  /// The resolved YAML of condition c at level l.
+  const std::string& ResolvedConfig(int c, int l) const;
+
+  /// Runs the cells that have no file under out/cells yet on `threads` threads, writing each
+  /// atomically when done; progress is called after every cell (under a lock). out must be
+  /// prepared by PrepareStudyFolder.
+  void RunCells(const std::string& out, int threads,
+                const std::function<void(const StudyProgress&)>& progress);
+  /// Reads every cell file back (all must exist), in cell order.
+  std::vector<std::vector<io::StudyTrial>> LoadCells(const std::string& out) const;
+
+ private:
+  struct Impl;
+  io::StudyPlan plan_;
+  io::StudyProvenance provenance_;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Creates out (and out/cells, out/configs) for a new study, or checks on resume that
+/// out/study.lock matches the plan; InputError when out is not empty and resume is false, or
+/// when it holds another study.
+void PrepareStudyFolder(const Study& study, const std::string& out, bool resume);
+
+}  // namespace evoball::app

@@ -1,0 +1,171 @@
+// End-to-end tests of `evoball study`: a small study runs and writes the documented columns,
+// --threads 1 and 2 give the same bytes, a study killed with SIGKILL and resumed gives the same
+// trials.csv and summary.json, bad study files are file:line:key errors.
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <thread>
+
+#include "cli/cli_runner.h"
+
+namespace evoball::cli {
+namespace {
+
+constexpr const char* kControllers = "docs/results/transfer-homing-live/controllers/homing-s";
+
+class StudyTest : public ::testing::Test {
+ protected:
+  std::string Write(const std::string& name, const std::string& text) {
+    const std::string path = dir_ / name;
+    std::ofstream(path) << text;
+    return path;
+  }
+  // a small homing study: n controllers, sim (lut) against a second condition.
+  std::string SmallStudy(int controllers, const std::string& other_backend, int steps,
+                         const std::string& extra = "") {
+    std::string s = "config: configs/ball_homing.yaml\ncontrollers:\n";
+    for (int i = 1; i <= controllers; ++i)
+      s += "  - " + std::string(kControllers) + std::to_string(i) + ".sexpr\n";
+    s += "conditions:\n  sim: {backend: lut, set: {trials.steps: " + std::to_string(steps) +
+         "}}\n  reality: {backend: " + other_backend +
+         ", set: {trials.steps: " + std::to_string(steps) + "}}\n";
+    s += "trials: {repeats: 2, seed: 11}\nmetrics: [fitness, success, steps_to_ball]\n";
+    s += "bootstrap: 200\n" + extra;
+    return s;
+  }
+  RunResult Study(const std::string& file, const std::string& out, int threads) {
+    return RunEvoball({"study", file, "--out", out, "--threads", std::to_string(threads)},
+                      captures_.path());
+  }
+  TempDir dir_, captures_;
+};
+
+std::string FirstLine(const std::string& text) { return text.substr(0, text.find('\n')); }
+
+TEST_F(StudyTest, RunsAndWritesTheDocumentedColumns) {
+  const std::string file =
+      Write("s.yaml", SmallStudy(3, "lut", 60,
+                                 "factors:\n  - {key: lut.ir_noise, values: [true, false], "
+                                 "conditions: [reality]}\n"));
+  const RunResult r = Study(file, dir_ / "out", 1);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string trials = Slurp(dir_ / "out/trials.csv");
+  EXPECT_EQ(FirstLine(trials),
+            "cell,controller,condition,backend,lut.ir_noise,trial,start,repeat,seed,fitness,"
+            "success,steps_to_ball");
+  // 3 controllers x (1 sim level + 2 reality levels) x 8 starts x 2 repeats
+  EXPECT_EQ(std::count(trials.begin(), trials.end(), '\n'), 1 + 3 * 3 * 16);
+  const std::string cells = Slurp(dir_ / "out/cells.csv");
+  EXPECT_EQ(FirstLine(cells),
+            "cell,controller,condition,backend,lut.ir_noise,trials,fitness_n,fitness_mean,"
+            "fitness_sd,fitness_ci_lo,fitness_ci_hi,success_n,success_mean,success_sd,"
+            "success_ci_lo,success_ci_hi,steps_to_ball_n,steps_to_ball_mean,steps_to_ball_sd,"
+            "steps_to_ball_ci_lo,steps_to_ball_ci_hi");
+  EXPECT_EQ(std::count(cells.begin(), cells.end(), '\n'), 1 + 9);
+  const auto j = nlohmann::json::parse(Slurp(dir_ / "out/summary.json"));
+  ASSERT_EQ(j["comparisons"].size(), 2u) << "reality at each ir_noise level against sim";
+  const auto& fit = j["comparisons"][0]["metrics"]["fitness"];
+  ASSERT_EQ(fit["controllers"].size(), 3u);
+  for (const auto& c : fit["controllers"]) {
+    EXPECT_TRUE(c.contains("welch_p_holm"));
+    EXPECT_TRUE(c.contains("mann_whitney_p_holm"));
+    EXPECT_TRUE(c.contains("hedges_g_ci_lo"));
+    if (!c["welch_p"].is_null() && !c["welch_p_holm"].is_null())
+      EXPECT_GE(c["welch_p_holm"].get<double>(), c["welch_p"].get<double>());
+  }
+  EXPECT_EQ(fit["transferability_rank_correlation"]["n"], 3);
+  EXPECT_NE(j["seed_derivation"].get<std::string>().find("DeriveSeed"), std::string::npos);
+  EXPECT_FALSE(j["resolved_configs"][0]["files"].empty()) << "table hashes";
+  for (const auto& c : j["cells"]) {
+    const auto& m = c["metrics"]["fitness"];
+    EXPECT_LE(m["ci_lo"].get<double>(), m["mean"].get<double>());
+    EXPECT_GE(m["ci_hi"].get<double>(), m["mean"].get<double>());
+  }
+  EXPECT_NE(Slurp(dir_ / "out/summary.md").find("Transferability rank correlation"),
+            std::string::npos);
+  EXPECT_NE(r.err.find("9/9 cells"), std::string::npos) << r.err;
+}
+
+TEST_F(StudyTest, ThreadCountDoesNotChangeTheBytes) {
+  const std::string file =
+      Write("s.yaml",
+            SmallStudy(4, "lut", 60, "factors:\n  - {key: lut.ir_noise, values: [true, false]}\n"));
+  ASSERT_EQ(Study(file, dir_ / "one", 1).exit_code, 0);
+  ASSERT_EQ(Study(file, dir_ / "two", 2).exit_code, 0);
+  for (const char* f : {"trials.csv", "cells.csv", "summary.json", "summary.md"}) {
+    EXPECT_FALSE(Slurp(dir_ / "one/" + f).empty()) << f;
+    EXPECT_EQ(Slurp(dir_ / "one/" + f), Slurp(dir_ / "two/" + f)) << f;
+  }
+}
+
+TEST_F(StudyTest, KilledAndResumedGivesTheSameBytes) {
+  const std::string file = Write("s.yaml", SmallStudy(4, "bullet", 200));
+  const std::string reference = dir_ / "reference", killed = dir_ / "killed";
+  ASSERT_EQ(Study(file, reference, 2).exit_code, 0);
+  int cells_before = 0;
+  {
+    Child child({"study", file, "--out", killed, "--threads", "1"}, captures_ / "killed");
+    ASSERT_TRUE(child.started());
+    // bounded poll: wait for the first finished bullet cell (cells 1, 3, ... are bullet ones).
+    for (int i = 0; i < 600000 && !child.Exited(); ++i) {
+      if (std::filesystem::exists(killed + "/cells/00001.csv")) break;
+      std::this_thread::sleep_for(std::chrono::microseconds(100));
+    }
+    ASSERT_FALSE(child.Exited()) << "the study ended before it could be killed";
+    child.Kill(SIGKILL);
+    EXPECT_EQ(child.ExitCode(), 128 + SIGKILL);
+  }
+  for (const auto& e : std::filesystem::directory_iterator(killed + "/cells"))
+    cells_before += e.path().extension() == ".csv";
+  EXPECT_GE(cells_before, 2);
+  EXPECT_LT(cells_before, 8) << "killed mid-way";
+  EXPECT_FALSE(std::filesystem::exists(killed + "/trials.csv"));
+  const RunResult again = Study(file, killed, 1);
+  EXPECT_NE(again.exit_code, 0) << "a non-empty --out needs --resume";
+  const RunResult resumed =
+      RunEvoball({"study", file, "--out", killed, "--threads", "2", "--resume"}, captures_.path());
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_EQ(Slurp(killed + "/trials.csv"), Slurp(reference + "/trials.csv"));
+  EXPECT_EQ(Slurp(killed + "/summary.json"), Slurp(reference + "/summary.json"));
+}
+
+struct BadStudy {
+  const char* name;
+  const char* text;
+  const char* expect;  // in the message: file:line and key
+};
+
+TEST_F(StudyTest, BadStudyFilesAreFileLineKeyErrorsBeforeAnythingRuns) {
+  const std::string head =
+      "config: configs/ball_homing.yaml\ncontrollers: [docs/results/transfer-homing-live/"
+      "controllers/homing-s1.sexpr]\n";
+  const BadStudy cases[] = {
+      {"unknown", "conditions:\n  sim: {backend: lut}\ntrails: {repeats: 2}\n", ":5: key 'trails'"},
+      {"duplicate", "conditions:\n  sim: {backend: lut}\n  sim: {backend: bullet}\n",
+       "key 'conditions.sim'"},
+      {"backend", "conditions:\n  sim: {backend: ode}\n", ":4: key 'conditions.sim.backend'"},
+      {"factor",
+       "conditions:\n  sim: {backend: lut}\nfactors:\n  - {key: a.b, values: [1], "
+       "conditions: [real]}\n",
+       "conditions"},
+      {"config key", "conditions:\n  sim: {backend: lut, set: {lut.bal_model: box}}\n",
+       "bal_model"},
+      {"metric", "conditions:\n  sim: {backend: lut}\nmetrics: [fitness, speed]\n", ":5: key 'metrics'"},
+  };
+  for (const BadStudy& c : cases) {
+    const std::string file = Write(std::string(c.name) + ".yaml", head + c.text);
+    const std::string out = dir_ / (std::string("out-") + c.name);
+    const RunResult r = Study(file, out, 1);
+    EXPECT_EQ(r.exit_code, 2) << c.name << ": " << r.err;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.name << ": " << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out)) << c.name << ": nothing written";
+  }
+}
+
+}  // namespace
+}  // namespace evoball::cli
