@@ -112,6 +112,7 @@ Study::Study(const std::string& study_file, const std::string& commit)
       level.resolved = root.Dump();
       level.experiment =
           MakeRobotExperimentWith(root, plan_.conditions[static_cast<std::size_t>(c)].backend);
+      (void)config::ReadRunConfig(root);  // the run keys (seed, ...) belong to evolution
       root.Finish();
       const std::string task = level.experiment->config().kind.name;
       if (provenance_.task.empty()) provenance_.task = task;
