@@ -182,7 +182,7 @@ StudyPlan ReadStudyPlan(const std::string& path) {
   root.Require(plan.design == "crossed" || plan.design == "one_at_a_time", "design",
                "must be crossed or one_at_a_time, got '" + plan.design + "'");
 
-  if (root.Has("trials")) {
+  {
     ConfigReader t = root.Child("trials");
     RejectDuplicates(t);
     t.Read("repeats", &plan.repeats);

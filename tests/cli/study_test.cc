@@ -75,8 +75,9 @@ TEST_F(StudyTest, RunsAndWritesTheDocumentedColumns) {
     EXPECT_TRUE(c.contains("welch_p_holm"));
     EXPECT_TRUE(c.contains("mann_whitney_p_holm"));
     EXPECT_TRUE(c.contains("hedges_g_ci_lo"));
-    if (!c["welch_p"].is_null() && !c["welch_p_holm"].is_null())
+    if (!c["welch_p"].is_null() && !c["welch_p_holm"].is_null()) {
       EXPECT_GE(c["welch_p_holm"].get<double>(), c["welch_p"].get<double>());
+    }
   }
   EXPECT_EQ(fit["transferability_rank_correlation"]["n"], 3);
   EXPECT_NE(j["seed_derivation"].get<std::string>().find("DeriveSeed"), std::string::npos);
@@ -155,7 +156,8 @@ TEST_F(StudyTest, BadStudyFilesAreFileLineKeyErrorsBeforeAnythingRuns) {
        "conditions"},
       {"config key", "conditions:\n  sim: {backend: lut, set: {lut.bal_model: box}}\n",
        "bal_model"},
-      {"metric", "conditions:\n  sim: {backend: lut}\nmetrics: [fitness, speed]\n", ":5: key 'metrics'"},
+      {"metric", "conditions:\n  sim: {backend: lut}\nmetrics: [fitness, speed]\n",
+       ":5: key 'metrics'"},
   };
   for (const BadStudy& c : cases) {
     const std::string file = Write(std::string(c.name) + ".yaml", head + c.text);
