@@ -8,6 +8,34 @@
 
 namespace evoball::config {
 
+/// The fields of `bullet:` (config/archive.h); ranges are sim::ValidateBulletParams's.
+template <class Archive>
+void Serialize(Archive* a, sim::BulletParams* p) {
+  a->Enum("mode", &p->mode,
+          {{"thesis", sim::BulletMode::kThesis}, {"physics", sim::BulletMode::kPhysics}});
+  a->Enum(
+      "robot_shape", &p->robot_shape,
+      {{"sphere_proxy", sim::RobotShape::kSphereProxy}, {"cylinder", sim::RobotShape::kCylinder}});
+  a->Field("end_on_ball_in_goal", &p->end_on_ball_in_goal);
+  a->Field("substep_hz", &p->substep_hz);
+  a->Field("solver_iterations", &p->solver_iterations);
+  a->Field("ball_inertia_factor", &p->ball_inertia_factor);
+  a->Field("ball_rolling_resistance", &p->ball_rolling_resistance);
+  a->Field("ball_spin_resistance_m", &p->ball_spin_resistance_m);
+  a->Field("ball_floor_friction", &p->ball_floor_friction);
+  a->Field("ball_wall_friction", &p->ball_wall_friction);
+  a->Field("ball_robot_friction", &p->ball_robot_friction);
+  a->Field("ball_wall_restitution", &p->ball_wall_restitution);
+  a->Field("ball_robot_restitution", &p->ball_robot_restitution);
+  a->Field("restitution_threshold_mps", &p->restitution_threshold_mps);
+  a->Field("split_impulse_threshold_m", &p->split_impulse_threshold_m);
+  a->Field("servo_max_force_n", &p->servo_max_force_n);
+  a->Field("servo_max_torque_nm", &p->servo_max_torque_nm);
+  a->Field("servo_tau_s", &p->servo_tau_s);
+  a->Field("contact_distance_m", &p->contact_distance_m);
+  a->Field("rebuild_world_on_reset", &p->rebuild_world_on_reset);
+}
+
 /// Reads a `bullet:` mapping over the defaults (mode: thesis|physics, substep_hz, friction,
 /// restitution, rolling resistance, servo limits, ...); checks ranges; calls section.Finish().
 sim::BulletParams ReadBulletParams(ConfigReader& section);

@@ -4,8 +4,12 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
+#include <system_error>
 
 #include "core/error.h"
 
@@ -14,6 +18,9 @@ namespace evoball::config {
 struct ConfigReader::Impl {
   std::string file;
   YAML::Node root;
+  /// (dotted key, flag text) of every override applied, in order: errors at such a key name the
+  /// flag instead of the file's line.
+  std::vector<std::pair<std::string, std::string>> overrides;
 };
 
 namespace {
@@ -44,6 +51,32 @@ const char* TypeName(const YAML::Node& n) {
   }
 }
 
+std::string Join(const std::string& path, const std::string& key) {
+  return path.empty() ? key : path + "." + key;
+}
+
+// Throws InputError at the second of two equal keys in any mapping of the tree (yaml-cpp keeps
+// both and lookups find the first, so a repeated key would silently lose).
+// line_numbers: false for a flag's text, whose lines are not the user's.
+void RejectDuplicateKeys(const YAML::Node& n, const std::string& path, const std::string& file,
+                         bool line_numbers = true) {
+  if (n.IsMap()) {
+    std::map<std::string, int> seen;  // key -> line of its first occurrence
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      const std::string k = it->first.IsScalar() ? it->first.Scalar() : std::string("?");
+      const auto [at, fresh] = seen.emplace(k, LineOf(it->first));
+      if (!fresh && !line_numbers) throw InputError(file, 0, Join(path, k), "duplicate key");
+      if (!fresh)
+        throw InputError(file, LineOf(it->first), Join(path, k),
+                         "duplicate key (first given at line " + std::to_string(at->second) + ")");
+      RejectDuplicateKeys(it->second, Join(path, k), file, line_numbers);
+    }
+  } else if (n.IsSequence()) {
+    for (std::size_t i = 0; i < n.size(); ++i)
+      RejectDuplicateKeys(n[i], path + "[" + std::to_string(i) + "]", file, line_numbers);
+  }
+}
+
 }  // namespace
 
 ConfigReader::ConfigReader(std::shared_ptr<Impl> impl, std::shared_ptr<void> node, std::string path)
@@ -60,12 +93,24 @@ ConfigReader ConfigReader::FromString(const std::string& text, const std::string
   } catch (const YAML::Exception& e) {
     throw InputError(name, e.mark.is_null() ? 0 : e.mark.line + 1, "", "malformed YAML: " + e.msg);
   }
+  RejectDuplicateKeys(impl->root, "", name);
   if (impl->root.IsNull()) impl->root = YAML::Node(YAML::NodeType::Map);
   if (!impl->root.IsMap()) throw InputError(name, LineOf(impl->root), "", "expected a mapping");
   return ConfigReader(impl, Wrap(impl->root), "");
 }
 
 ConfigReader ConfigReader::FromFile(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (ec || !fs::exists(status)) throw InputError(path, 0, "", "cannot read file");
+  if (!fs::is_regular_file(status)) throw InputError(path, 0, "", "not a regular file");
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) throw InputError(path, 0, "", "cannot read file");
+  if (size > kMaxConfigBytes)
+    throw InputError(path, 0, "",
+                     fmt::format("file is {} bytes, larger than the {} MiB limit for a config",
+                                 size, kMaxConfigBytes >> 20));
   std::ifstream in(path);
   if (!in) throw InputError(path, 0, "", "cannot read file");
   std::stringstream ss;
@@ -79,17 +124,19 @@ std::string ConfigReader::Dotted(std::string_view key) const {
   return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
 }
 
-void ConfigReader::ApplyOverride(const std::string& assignment) {
+void ConfigReader::ApplyOverride(const std::string& assignment, const std::string& flag) {
+  const std::string where = flag.empty() ? "--set " + assignment : flag;
   const auto eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw InputError("--set", 0, assignment, "expected key=value");
+  if (eq == std::string::npos || eq == 0) throw InputError(where, 0, "", "expected key=value");
   const std::string key = assignment.substr(0, eq);
+  const std::string dotted = Dotted(key);
   YAML::Node value;
   try {
     value = YAML::Load(assignment.substr(eq + 1));
   } catch (const YAML::Exception& e) {
-    throw InputError("--set", 0, key, "malformed value: " + e.msg);
+    throw InputError(where, 0, dotted, "malformed value: " + e.msg);
   }
+  RejectDuplicateKeys(value, dotted, where, false);
   // walk the dotted path from this mapping, creating mappings as needed. yaml-cpp's operator[]
   // rebinds on assignment, so keep the chain of nodes alive and assign through them.
   std::vector<std::string> parts;
@@ -102,17 +149,30 @@ void ConfigReader::ApplyOverride(const std::string& assignment) {
   }
   YAML::Node node = NodeOf(node_);
   for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
-    if (parts[i].empty()) throw InputError("--set", 0, key, "empty key segment");
+    if (parts[i].empty()) throw InputError(where, 0, dotted, "empty key segment");
     YAML::Node child = node[parts[i]];
     if (!child.IsDefined() || child.IsNull()) {
       node[parts[i]] = YAML::Node(YAML::NodeType::Map);
       child = node[parts[i]];
     } else if (!child.IsMap()) {
-      throw InputError("--set", 0, key, "'" + parts[i] + "' is not a mapping");
+      throw InputError(where, 0, dotted, "'" + parts[i] + "' is not a mapping");
     }
     node.reset(child);
   }
+  if (parts.back().empty()) throw InputError(where, 0, dotted, "empty key segment");
   node[parts.back()] = value;
+  impl_->overrides.emplace_back(dotted, where);
+}
+
+void ConfigReader::Throw(int line, const std::string& dotted, const std::string& message) const {
+  // the last override that set this key or a mapping above it is where the value came from
+  for (auto it = impl_->overrides.rbegin(); it != impl_->overrides.rend(); ++it) {
+    const std::string& k = it->first;
+    if (dotted == k || (dotted.size() > k.size() && dotted.compare(0, k.size(), k) == 0 &&
+                        (dotted[k.size()] == '.' || dotted[k.size()] == '[')))
+      throw InputError(it->second, 0, dotted, message);
+  }
+  throw InputError(impl_->file, line, dotted, message);
 }
 
 bool ConfigReader::Has(std::string_view key) const {
@@ -156,7 +216,7 @@ void ConfigReader::Fail(std::string_view key, const std::string& message) const 
     for (auto it = n.begin(); it != n.end(); ++it)
       if (it->first.as<std::string>() == key) line = LineOf(it->first);
   }
-  throw InputError(impl_->file, line, key.empty() ? path_ : Dotted(key), message);
+  Throw(line, key.empty() ? path_ : Dotted(key), message);
 }
 
 namespace {
@@ -211,12 +271,17 @@ void ConfigReader::Read(std::string_view key, std::uint64_t* value) {
 }
 void ConfigReader::Read(std::string_view key, double* value) {
   ReadScalar(*this, NodeOf(node_), *used_, key, value, "a number");
+  if (Has(key) && !std::isfinite(*value))
+    Fail(key, "expected a finite number, got '" + NodeOf(node_)[std::string(key)].Scalar() + "'");
 }
 void ConfigReader::Read(std::string_view key, std::string* value) {
   ReadScalar(*this, NodeOf(node_), *used_, key, value, "a string");
 }
 void ConfigReader::Read(std::string_view key, std::vector<double>* value) {
   ReadList(*this, NodeOf(node_), *used_, key, value, "numbers");
+  for (std::size_t i = 0; i < value->size(); ++i)
+    if (!std::isfinite((*value)[i]))
+      Fail(key, fmt::format("item {}: expected a finite number, got {}", i, (*value)[i]));
 }
 void ConfigReader::Read(std::string_view key, std::vector<int>* value) {
   ReadList(*this, NodeOf(node_), *used_, key, value, "integers");
@@ -260,9 +325,8 @@ void ConfigReader::Finish() const {
       known.erase(std::unique(known.begin(), known.end()), known.end());
       std::string list;
       for (const auto& u : known) list += (list.empty() ? "" : ", ") + u;
-      throw InputError(
-          impl_->file, LineOf(it->first), Dotted(k),
-          "unknown key" + (list.empty() ? std::string() : " (expected one of: " + list + ")"));
+      Throw(LineOf(it->first), Dotted(k),
+            "unknown key" + (list.empty() ? std::string() : " (expected one of: " + list + ")"));
     }
   }
 }

@@ -11,25 +11,30 @@
 
 namespace evoball::config {
 
+/// The largest config file FromFile reads, bytes; larger files are refused before reading.
+inline constexpr std::uintmax_t kMaxConfigBytes = std::uintmax_t{16} << 20;
+
 /// A view of one YAML mapping inside a config file.
 class ConfigReader {
  public:
-  /// Parses a YAML file; throws InputError (file, line) on unreadable or malformed YAML.
+  /// Parses a YAML file; throws InputError (file, line) on unreadable or malformed YAML, a
+  /// duplicate key, a path that is not a regular file or a file over kMaxConfigBytes.
   static ConfigReader FromFile(const std::string& path);
-  /// Parses YAML text; name is used in messages in place of a file name.
+  /// Parses YAML text (duplicate keys are errors); name is used in messages for a file name.
   static ConfigReader FromString(const std::string& text, const std::string& name);
 
   /// Applies "dotted.key=value" overrides (from --set) before reading; the value is parsed as
-  /// YAML. Throws InputError naming the flag for a malformed override.
-  void ApplyOverride(const std::string& assignment);
+  /// YAML. Errors about an overridden key (a malformed value now, a bad value when read) name
+  /// the flag (`--set key=value`, or `flag` when given) instead of a line of the file.
+  void ApplyOverride(const std::string& assignment, const std::string& flag = "");
 
   /// True when the mapping has the key.
   bool Has(std::string_view key) const;
   /// The keys of this mapping, in file order.
   std::vector<std::string> Keys() const;
 
-  /// Reads an optional scalar or list into *value; absent keeps the default. Wrong types are
-  /// InputError naming the key.
+  /// Reads an optional scalar or list into *value; absent keeps the default. Wrong types and
+  /// numbers that are not finite (.nan, .inf) are InputError naming the key.
   void Read(std::string_view key, bool* value);
   void Read(std::string_view key, int* value);                       ///< as above
   void Read(std::string_view key, std::int64_t* value);              ///< as above
@@ -78,6 +83,7 @@ class ConfigReader {
   struct Impl;
   ConfigReader(std::shared_ptr<Impl> impl, std::shared_ptr<void> node, std::string path);
   std::string Dotted(std::string_view key) const;
+  [[noreturn]] void Throw(int line, const std::string& dotted, const std::string& message) const;
 
   std::shared_ptr<Impl> impl_;
   std::shared_ptr<void> node_;  // YAML::Node of this mapping

@@ -3,8 +3,10 @@
 /// render::CameraParams) and the scene's appearance (assets/appearance.yaml). Keys and defaults
 /// are listed in docs/camera.md. Errors are InputError with file, line and the dotted key.
 
+#include <array>
 #include <string>
 
+#include "config/archive.h"
 #include "config/config_reader.h"
 #include "render/line_camera.h"
 #include "world/params.h"
@@ -13,6 +15,99 @@ namespace evoball::config {
 
 /// The appearance file shipped with evoball (relative to the source tree).
 inline constexpr const char* kDefaultAppearancePath = "assets/appearance.yaml";
+
+/// The fields a `camera:` section fills: optics in the robot, the sensor in the camera.
+struct CameraSection {
+  render::CameraParams* camera;  ///< sensor, iris, noise and blur
+  world::RobotParams* robot;     ///< camera height, position, field of view, pixel count
+};
+/// The view of render::CameraParams that `camera.iris` fills.
+struct CameraIris {
+  render::CameraParams* camera;  ///< iris fields
+};
+/// The view of render::CameraParams that `camera.noise` fills.
+struct CameraNoise {
+  render::CameraParams* camera;  ///< noise fields
+};
+/// The view of render::CameraParams that `camera.blur` fills.
+struct CameraBlur {
+  render::CameraParams* camera;  ///< motion-blur fields
+};
+
+/// The fields of `camera.iris` (config/archive.h); ranges are render::ValidateCamera's.
+template <class Archive>
+void Serialize(Archive* a, CameraIris* s) {
+  a->Field("enabled", &s->camera->iris);
+  a->Field("reference_integration_s", &s->camera->reference_integration_s);
+  a->Field("min_integration_s", &s->camera->min_integration_s);
+  a->Field("max_integration_s", &s->camera->max_integration_s);
+  a->Field("scene_weight", &s->camera->iris_scene_weight);
+  a->Field("scene_reference", &s->camera->iris_scene_reference);
+}
+
+/// The fields of `camera.noise`.
+template <class Archive>
+void Serialize(Archive* a, CameraNoise* s) {
+  a->Field("prnu_sd", &s->camera->prnu_sd);
+  a->Field("temporal_sd", &s->camera->noise_sd);
+  a->Field("seed", &s->camera->seed);
+}
+
+/// The fields of `camera.blur`.
+template <class Archive>
+void Serialize(Archive* a, CameraBlur* s) {
+  a->Field("enabled", &s->camera->motion_blur);
+  a->Field("max_subframes", &s->camera->max_subframes);
+  a->Field("max_subframe_motion_px", &s->camera->max_subframe_motion_px);
+  a->Field("parallax_distance_m", &s->camera->parallax_distance_m);
+}
+
+/// The fields of `camera:`.
+template <class Archive>
+void Serialize(Archive* a, CameraSection* s) {
+  a->Field("height_m", &s->robot->camera_height_m);
+  a->Field("forward_m", &s->robot->camera_forward_m);
+  a->Field("fov_deg", &s->robot->camera_fov_deg);
+  a->Field("pixels", &s->robot->camera_pixels);
+  a->Field("vertical_spread_deg", &s->robot->camera_vertical_spread_deg);
+  a->Field("output_pixels", &s->camera->output_pixels);
+  a->Field("oversample", &s->camera->oversample);
+  a->Field("rows", &s->camera->rows);
+  a->Field("fill_factor", &s->camera->fill_factor);
+  a->Field("grey_weights", &s->camera->grey_weights);
+  a->Field("gain", &s->camera->gain);
+  a->Enum("gl", &s->camera->gl,
+          {{"auto", render::GlBackend::kAuto},
+           {"osmesa", render::GlBackend::kOsMesa},
+           {"egl", render::GlBackend::kEgl}});
+  CameraIris iris{s->camera};
+  a->Section("iris", &iris);
+  CameraNoise noise{s->camera};
+  a->Section("noise", &noise);
+  CameraBlur blur{s->camera};
+  a->Section("blur", &blur);
+}
+
+/// A reflectance [r, g, b] in [0, 1].
+template <class Archive>
+void SerializeRgb(Archive* a, const char* key, render::Rgb* c) {
+  std::array<double, 3> v{c->r, c->g, c->b};
+  a->Field(key, &v, Check::InRange(0.0, 1.0).With("(reflectance)"));
+  *c = {v[0], v[1], v[2]};
+}
+
+/// The fields of an appearance file.
+template <class Archive>
+void Serialize(Archive* a, render::SceneAppearance* s) {
+  SerializeRgb(a, "floor", &s->floor);
+  SerializeRgb(a, "wall", &s->wall);
+  SerializeRgb(a, "goal_black", &s->goal_black);
+  SerializeRgb(a, "goal_blue", &s->goal_blue);
+  SerializeRgb(a, "ball", &s->ball);
+  SerializeRgb(a, "background", &s->background);
+  a->Field("goal_starts_black", &s->goal_starts_black);
+  a->Field("downward_light", &s->downward_light, Check::InRange(0.0, 1.0));
+}
 
 /// Reads a `camera:` mapping (the reader of that mapping) into the sensor parameters and the
 /// robot's camera fields; absent keys keep their values. Checks ranges (field of view, pixel

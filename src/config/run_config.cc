@@ -48,10 +48,8 @@ std::string DottedKeyAt(const std::vector<std::string>& lines, std::size_t i) {
 
 RunConfig ReadRunConfig(ConfigReader& root) {
   RunConfig c;
-  root.Read("seed", &c.seed);
-  root.Read("checkpoint_every", &c.checkpoint_every);
-  root.Require(c.checkpoint_every >= 1, "checkpoint_every", "must be at least 1");
-  root.Read("stop_at_max_fitness", &c.stop_at_max_fitness);
+  ReadArchive a(&root);
+  Serialize(&a, &c);
   return c;
 }
 
@@ -59,7 +57,7 @@ ConfigReader LoadResolvedConfig(const std::string& path, const std::vector<std::
                                 std::optional<std::uint64_t> seed) {
   ConfigReader root = ConfigReader::FromFile(path);
   for (const auto& s : sets) root.ApplyOverride(s);
-  if (seed) root.ApplyOverride(fmt::format("seed={}", *seed));
+  if (seed) root.ApplyOverride(fmt::format("seed={}", *seed), fmt::format("--seed {}", *seed));
   if (!root.Has("seed")) root.ApplyOverride("seed=1");
   return root;
 }
@@ -68,7 +66,7 @@ std::string ResolveOver(const std::string& saved_text, const std::string& saved_
                         const std::vector<std::string>& sets, std::optional<std::uint64_t> seed) {
   ConfigReader copy = ConfigReader::FromString(saved_text, saved_name);
   for (const auto& s : sets) copy.ApplyOverride(s);
-  if (seed) copy.ApplyOverride(fmt::format("seed={}", *seed));
+  if (seed) copy.ApplyOverride(fmt::format("seed={}", *seed), fmt::format("--seed {}", *seed));
   return copy.Dump();
 }
 

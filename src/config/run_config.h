@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "config/archive.h"
 #include "config/config_reader.h"
 
 namespace evoball::config {
@@ -19,6 +20,14 @@ struct RunConfig {
   bool stop_at_max_fitness = true;  ///< `stop_at_max_fitness`: stop once the best fitness is
                                     ///< the experiment's maximum (e.g. 64/64 hits)
 };
+
+/// The run-level fields of the root mapping (config/archive.h).
+template <class Archive>
+void Serialize(Archive* a, RunConfig* c) {
+  a->Field("seed", &c->seed);
+  a->Field("checkpoint_every", &c->checkpoint_every, Check::AtLeast(1).With("(generations)"));
+  a->Field("stop_at_max_fitness", &c->stop_at_max_fitness);
+}
 
 /// Reads the run-level keys from the root mapping (marks them read; validates ranges with
 /// InputError naming file, line and key). The caller calls root.Finish() afterwards.

@@ -7,6 +7,7 @@
 
 #include <string>
 
+#include "config/archive.h"
 #include "config/config_reader.h"
 #include "config/project_path.h"
 #include "config/render_config.h"
@@ -31,6 +32,20 @@ struct SensorSourceConfig {
   /// True for `source: live`.
   bool live() const { return source == "live"; }
 };
+
+/// The fields of `sensors:` (config/archive.h).
+template <class Archive>
+void Serialize(Archive* a, SensorSourceConfig* c) {
+  a->Field("source", &c->source);
+  a->Require(c->source == "tables" || c->source == "live", "source",
+             "unknown value '" + c->source + "' (expected one of: tables, live)");
+  a->Field("ball_detector", &c->ball_detector);
+  a->Field("goal_detector", &c->goal_detector);
+  a->Field("ball_position", &c->ball_position);
+  a->Field("appearance", &c->appearance);
+  a->Field("light_level", &c->light_level,
+           Check::LeftOpen(0.0, 10.0).With("(1 = the room's normal lighting)"));
+}
 
 /// Reads a `sensors:` mapping over the defaults; unknown keys and values are InputError with
 /// file, line and key. Calls section.Finish().

@@ -71,23 +71,9 @@ world::TrialStart ReadStart(ConfigReader& s, const world::WorldParams& world, Ve
 
 tasks::TrialSpec ReadTrialSpec(ConfigReader& section, const world::WorldParams& world, int* steps) {
   tasks::TrialSpec spec;
-  section.Read("steps", steps);
-  section.Require(*steps >= 1 && *steps <= 1000000, "steps", "must be in [1, 1000000]");
-  section.Read("repeats", &spec.repeats);
-  section.Require(spec.repeats >= 1 && spec.repeats <= 10000, "repeats", "must be in [1, 10000]");
-  std::string combination = std::string(tasks::CombinationName(spec.combination));
-  section.Read("combination", &combination);
-  const auto c = tasks::ParseCombination(combination);
-  section.Require(
-      c.has_value(), "combination",
-      fmt::format("unknown combination '{}' (known: mean, min, median, mean_of_min)", combination));
-  spec.combination = *c;
-  section.Read("select_candidates", &spec.select_candidates);
-  section.Require(spec.select_candidates >= 0 && spec.select_candidates <= 100000,
-                  "select_candidates", "must be in [0, 100000] (0: no re-evaluation)");
-  section.Read("select_repeats", &spec.select_repeats);
-  section.Require(spec.select_repeats >= 1 && spec.select_repeats <= 10000, "select_repeats",
-                  "must be in [1, 10000]");
+  ReadArchive a(&section);
+  a.Field("steps", steps, Check::InRange(1, 1000000).With("(control steps)"));
+  Serialize(&a, &spec);
   Vec2 ball = world.pitch.CentreSpot();
   std::vector<double> ball_m;
   section.Read("ball_m", &ball_m);
@@ -105,19 +91,7 @@ tasks::TrialSpec ReadTrialSpec(ConfigReader& section, const world::WorldParams& 
 
 tasks::FitnessParams ReadFitnessParams(ConfigReader& s, const tasks::FitnessParams& defaults) {
   tasks::FitnessParams p = defaults;
-  s.ReadPositive("tau_m", &p.tau_m);
-  s.Read("alpha", &p.alpha);
-  s.Read("beta", &p.beta);
-  s.Read("gamma", &p.gamma);
-  s.Read("wall_bonus", &p.wall_bonus);
-  s.Read("sectors", &p.sectors);
-  s.Require(p.sectors >= 1 && p.sectors <= 64, "sectors", "must be in [1, 64]");
-  s.Read("limit_threshold", &p.limit_threshold);
-  s.Require(p.limit_threshold >= 0.0 && p.limit_threshold <= 1.0, "limit_threshold",
-            "must be in [0, 1] (IR readings are normalised)");
-  s.Read("visit_max_distance_m", &p.visit_max_distance_m);
-  s.ReadPositive("goal_scale_m", &p.goal_scale_m);
-  s.Finish();
+  ReadSection(s, &p);
   return p;
 }
 

@@ -1,0 +1,170 @@
+#pragma once
+/// @file One field list per config struct. Each struct has a free function
+/// `template <class Archive> void Serialize(Archive* a, T* value)` (in the struct's *_config.h)
+/// that names every field once with its key (the unit is in the key: `_m`, `_deg`, `_s`) and its
+/// range check; ReadArchive applies it to a ConfigReader mapping. Range errors are InputError at
+/// the key's line with one wording: "must be > 0, got X", "must be >= 0, got X", "must be in
+/// [lo, hi], got X" (a parenthesis for an open end), followed by an optional note.
+
+#include <fmt/format.h>
+
+#include <array>
+#include <cstddef>
+#include <initializer_list>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "config/config_reader.h"
+
+namespace evoball::config {
+
+/// A range check declared with a field; the default checks nothing (finiteness is always
+/// checked by the reader).
+struct Check {
+  bool has_lo = false;   ///< a lower bound applies
+  bool has_hi = false;   ///< an upper bound applies
+  double lo = 0.0;       ///< the lower bound, in the field's unit
+  double hi = 0.0;       ///< the upper bound, in the field's unit
+  bool lo_open = false;  ///< lo itself is excluded
+  bool hi_open = false;  ///< hi itself is excluded
+  std::string note;      ///< appended to the message, e.g. "(0: no re-evaluation)"
+
+  /// value > 0.
+  static Check Positive() { return {true, false, 0.0, 0.0, true, false, {}}; }
+  /// value >= 0.
+  static Check NonNegative() { return {true, false, 0.0, 0.0, false, false, {}}; }
+  /// value >= lo.
+  static Check AtLeast(double lo) { return {true, false, lo, 0.0, false, false, {}}; }
+  /// value <= hi.
+  static Check AtMost(double hi) { return {false, true, 0.0, hi, false, false, {}}; }
+  /// lo <= value <= hi.
+  static Check InRange(double lo, double hi) { return {true, true, lo, hi, false, false, {}}; }
+  /// lo < value < hi.
+  static Check Open(double lo, double hi) { return {true, true, lo, hi, true, true, {}}; }
+  /// lo < value <= hi.
+  static Check LeftOpen(double lo, double hi) { return {true, true, lo, hi, true, false, {}}; }
+  /// lo <= value < hi.
+  static Check RightOpen(double lo, double hi) { return {true, true, lo, hi, false, true, {}}; }
+  /// This check with a note after the message (e.g. the unit or what a value means).
+  Check With(std::string text) const {
+    Check c = *this;
+    c.note = std::move(text);
+    return c;
+  }
+
+  /// True when no bound applies.
+  bool empty() const { return !has_lo && !has_hi; }
+  /// True when v satisfies the bounds.
+  bool Accepts(double v) const {
+    if (has_lo && (lo_open ? !(v > lo) : !(v >= lo))) return false;
+    if (has_hi && (hi_open ? !(v < hi) : !(v <= hi))) return false;
+    return true;
+  }
+  /// "must be in [lo, hi], got X (note)" for value text x.
+  std::string Message(const std::string& x) const {
+    std::string m;
+    if (has_lo && has_hi) {
+      m = fmt::format("must be in {}{}, {}{}, got {}", lo_open ? "(" : "[", lo, hi,
+                      hi_open ? ")" : "]", x);
+    } else if (has_lo) {
+      m = fmt::format("must be {} {}, got {}", lo_open ? ">" : ">=", lo, x);
+    } else {
+      m = fmt::format("must be {} {}, got {}", hi_open ? "<" : "<=", hi, x);
+    }
+    return note.empty() ? m : m + " " + note;
+  }
+};
+
+/// Reads the fields a Serialize function lists from one ConfigReader mapping.
+class ReadArchive {
+ public:
+  /// Reads from reader (which must outlive the archive).
+  explicit ReadArchive(ConfigReader* reader) : r_(reader) {}
+
+  /// Reads an optional field (absent keeps the default), then applies the check to the value.
+  template <class T>
+  void Field(std::string_view key, T* value, const Check& check = {}) {
+    r_->Read(key, value);
+    if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) {
+      if (!check.empty() && !check.Accepts(static_cast<double>(*value)))
+        r_->Fail(key, check.Message(fmt::format("{}", *value)));
+    }
+  }
+
+  /// Reads a list that must hold exactly N items when given; check applies to every item.
+  template <class T, std::size_t N>
+  void Field(std::string_view key, std::array<T, N>* value, const Check& check = {}) {
+    std::vector<T> items;
+    r_->Read(key, &items);
+    if (!r_->Has(key)) return;
+    r_->Require(items.size() == N, key, fmt::format("needs {} values, got {}", N, items.size()));
+    for (std::size_t i = 0; i < N; ++i) {
+      if (!check.empty() && !check.Accepts(static_cast<double>(items[i])))
+        r_->Fail(key, fmt::format("item {}: {}", i, check.Message(fmt::format("{}", items[i]))));
+      (*value)[i] = items[i];
+    }
+  }
+
+  /// Reads an enum given by name; an unknown name is "unknown value 'x' (expected one of: ...)".
+  template <class E>
+  void Enum(std::string_view key, E* value,
+            std::initializer_list<std::pair<const char*, E>> names) {
+    std::string text;
+    for (const auto& [name, e] : names)
+      if (e == *value) text = name;
+    r_->Read(key, &text);
+    std::string known;
+    for (const auto& [name, e] : names) {
+      if (text == name) {
+        *value = e;
+        return;
+      }
+      known += known.empty() ? "" : ", ";
+      known += name;
+    }
+    r_->Fail(key, "unknown value '" + text + "' (expected one of: " + known + ")");
+  }
+
+  /// Reads a child mapping with its own Serialize, then rejects its unknown keys.
+  template <class S>
+  void Section(std::string_view key, S* value) {
+    ConfigReader child = r_->Child(key);
+    ReadArchive a(&child);
+    Serialize(&a, value);
+    child.Finish();
+  }
+
+  /// A check between fields (after they are read): InputError at key unless ok.
+  void Require(bool ok, std::string_view key, const std::string& message) {
+    r_->Require(ok, key, message);
+  }
+
+  /// The mapping being read.
+  ConfigReader& reader() { return *r_; }
+
+ private:
+  ConfigReader* r_;
+};
+
+/// Throws InputError at a key below section given as a dotted path ("islands.count"), at the
+/// line of the key in its own mapping.
+[[noreturn]] inline void FailAtPath(ConfigReader& section, const std::string& dotted,
+                                    const std::string& message) {
+  const auto dot = dotted.find('.');
+  if (dot == std::string::npos) section.Fail(dotted, message);
+  ConfigReader child = section.Child(dotted.substr(0, dot));
+  FailAtPath(child, dotted.substr(dot + 1), message);
+}
+
+/// Reads *value from section with its Serialize and rejects unknown keys.
+template <class S>
+void ReadSection(ConfigReader& section, S* value) {
+  ReadArchive a(&section);
+  Serialize(&a, value);
+  section.Finish();
+}
+
+}  // namespace evoball::config
