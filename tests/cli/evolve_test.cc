@@ -171,6 +171,8 @@ TEST_F(EvolveTest, BadInputExitsTwoNamingFileLineAndKeyAndWritesNothing) {
   { std::ofstream(typo) << Slurp(kConfig) << "\npopulaton_typo: 3\n"; }
   const std::string typo_text = Slurp(typo);
   const auto typo_line = std::count(typo_text.begin(), typo_text.end(), '\n');
+  const std::string dup = dir_ / "dup.yaml";
+  { std::ofstream(dup) << "seed: 4\nseed: 5\n" << Slurp(kConfig); }
   struct Case {
     std::vector<std::string> args;
     std::vector<std::string> expected;  // substrings of stderr
@@ -180,7 +182,15 @@ TEST_F(EvolveTest, BadInputExitsTwoNamingFileLineAndKeyAndWritesNothing) {
       {{"evolve", typo, "--out", out},
        {typo + ":" + std::to_string(typo_line), "populaton_typo", "unknown key"}},
       {{"evolve", kConfig, "--out", out, "--set", "gp.populaton=3"}, {"gp.populaton"}},
-      {{"evolve", kConfig, "--out", out, "--set", "gp.population=many"}, {"gp.population", "many"}},
+      {{"evolve", kConfig, "--out", out, "--set", "gp.population=many"},
+       {"--set gp.population=many: key 'gp.population': expected an integer, got 'many'"}},
+      {{"evolve", kConfig, "--out", out, "--set", "gp.population=2147483647"},
+       {"--set gp.population=2147483647: key 'gp.population': must be <= 1000000"}},
+      {{"evolve", kConfig, "--out", out, "--set", "gp.islands.count=2147483647"},
+       {"key 'gp.islands.count': must be <= 4096"}},
+      {{"evolve", "/dev/zero", "--out", out}, {"/dev/zero: not a regular file"}},
+      {{"evolve", dup, "--out", out},
+       {dup + ":2: key 'seed': duplicate key (first given at line 1)"}},
       {{"evolve", kConfig, "--out", out, "--set", "checkpoint_every=0"}, {"checkpoint_every"}},
       {{"evolve", kConfig, "--out", out, "--set", "novalue"}, {"--set", "novalue"}},
       {{"evolve", dir_ / "missing.yaml", "--out", out}, {"missing.yaml"}},
