@@ -61,6 +61,7 @@ int RunReplay(const ReplayCliOptions& o) {
                    ? fmt::format("evoball replay: {}", tracks.front().trajectory.meta.task)
                    : o.title;
   const report::ReplayScene scene = report::LoadReplayScene(o.config, o.sets, o.appearance);
+  page.goal_starts_black = scene.appearance.goal_starts_black;
   // Checks the page data before the (slow) rendering.
   report::ReplayViewerHtml(tracks, scene.world, page);
   if (!o.no_camera) {

@@ -54,7 +54,8 @@ int RunReport(const ReportCliOptions& o) {
     if (!report::AddReplayFrames(scene, render, &tracks, &why))
       std::fprintf(stderr, "evoball: warning: no camera frames (%s)\n", why.c_str());
   }
-  const std::string html = report::FormatReportPage(o.dir, kind, tracks, scene.world);
+  const std::string html = report::FormatReportPage(o.dir, kind, tracks, scene.world,
+                                                    scene.appearance.goal_starts_black);
   io::WriteFileAtomic(o.html, html, io::Durability::kRename);
   fmt::print("wrote {} ({} report, {} trajectories, {} KB)\n", o.html,
              kind == report::ReportKind::kRun ? "run" : "study", tracks.size(),

@@ -200,7 +200,7 @@ std::string ReplayViewerHtml(const std::vector<ReplayTrack>& tracks,
                    {"goal_stripe_m", Real(pitch.goal_stripe_m)},
                    {"goal_centre_y_m", Real(pitch.GoalCentre().y())},
                    {"spot", {Real(pitch.CentreSpot().x()), Real(pitch.CentreSpot().y())}},
-                   {"goal_starts_black", true}};
+                   {"goal_starts_black", options.goal_starts_black}};
   data["robot_radius_m"] = Real(world.robot.radius_m);
   data["ball_radius_m"] = Real(world.ball.radius_m);
   data["fov_deg"] = Real(world.robot.camera_fov_deg);

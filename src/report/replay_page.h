@@ -33,6 +33,9 @@ struct ReplayOptions {
   std::string title = "evoball replay";  ///< page title
   int dash_every = 5;                    ///< a tracer dash every k steps (>= 1)
   double speed_sps = 5.0;                ///< default playback speed, steps per second (> 0)
+  /// The goal's first stripe (at its low-y edge) is black, else blue: the scene's appearance
+  /// (render::SceneAppearance::goal_starts_black), not a URL parameter.
+  bool goal_starts_black = true;
 };
 
 /// How RenderReplayFrames makes a frame.

@@ -410,7 +410,7 @@ std::string ReportConfigPath(const std::string& dir, ReportKind kind) {
 
 std::string FormatReportPage(const std::string& dir, ReportKind kind,
                              const std::vector<ReplayTrack>& tracks,
-                             const world::WorldParams& world) {
+                             const world::WorldParams& world, bool goal_starts_black) {
   std::string body;
   std::string title;
   if (kind == ReportKind::kRun) {
@@ -474,6 +474,7 @@ std::string FormatReportPage(const std::string& dir, ReportKind kind,
   if (!tracks.empty()) {
     ReplayOptions options;
     options.title = title;
+    options.goal_starts_black = goal_starts_black;
     body += ReplayViewerHtml(tracks, world, options);
   }
   return HtmlPage(title, body);

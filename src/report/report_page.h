@@ -58,9 +58,10 @@ std::vector<std::string> ReportTrajectoryFiles(const std::string& dir, ReportKin
 std::string ReportConfigPath(const std::string& dir, ReportKind kind);
 
 /// The whole page for dir (reads its files); tracks are the trajectories of
-/// ReportTrajectoryFiles, with or without frames, shown in the replay viewer.
+/// ReportTrajectoryFiles, with or without frames, shown in the replay viewer over world, with the
+/// goal's first stripe black when goal_starts_black (the scene's appearance), else blue.
 std::string FormatReportPage(const std::string& dir, ReportKind kind,
                              const std::vector<ReplayTrack>& tracks,
-                             const world::WorldParams& world);
+                             const world::WorldParams& world, bool goal_starts_black);
 
 }  // namespace evoball::report

@@ -57,6 +57,29 @@ TEST(ReplayCliTest, EvalThenReplayBothFormats) {
   }
 }
 
+// The replay page draws the goal with the scene's stripe phase (the appearance file), as the
+// camera renders it.
+TEST(ReplayCliTest, GoalStripePhaseFollowsTheAppearance) {
+  TempDir dir;
+  RunResult r = RunEvoball(
+      {"eval", kController, "--config", kConfig, "--trials", "1", "--out", dir / "e"}, dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::string appearance = Slurp(std::string(EVOBALL_SOURCE_DIR) + "/assets/appearance.yaml");
+  const std::string key = "goal_starts_black: true";
+  ASSERT_NE(appearance.find(key), std::string::npos);
+  appearance.replace(appearance.find(key), key.size(), "goal_starts_black: false");
+  { std::ofstream(dir / "blue_first.yaml") << appearance; }
+  for (const bool black : {true, false}) {
+    std::vector<std::string> args = {
+        "replay",     dir / "e/trajectory.csv", "--html", dir / "page.html", "--config", kConfig,
+        "--no-camera"};
+    if (!black) args.insert(args.end(), {"--appearance", dir / "blue_first.yaml"});
+    r = RunEvoball(args, dir.path());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(PageData(Slurp(dir / "page.html"))["pitch"]["goal_starts_black"], black);
+  }
+}
+
 TEST(ReplayCliTest, BadInputExitsTwoAndWritesNothing) {
   TempDir dir;
   std::string csv =

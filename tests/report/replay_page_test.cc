@@ -201,6 +201,19 @@ TEST(ReplayPageTest, RejectsBadInput) {
   }
 }
 
+TEST(ReplayPageTest, GoalStripePhaseComesFromTheScene) {
+  ReplayOptions o;
+  EXPECT_EQ(PageData(FormatReplayPage(Tracks(false), world::WorldParams{},
+                                      o))["pitch"]["goal_starts_black"],
+            true);
+  o.goal_starts_black = false;
+  const std::string html = FormatReplayPage(Tracks(false), world::WorldParams{}, o);
+  EXPECT_EQ(PageData(html)["pitch"]["goal_starts_black"], false);
+  // The script draws stripe i black exactly when its parity matches the phase.
+  EXPECT_NE(html.find("((i % 2 === 0) === P.goal_starts_black) ? C.black : C.blue"),
+            std::string::npos);
+}
+
 TEST(ReplayPageTest, GoldenHash) {
   const std::string html = FormatReplayPage(Tracks(true), world::WorldParams{}, ReplayOptions{});
   Fnv1a h;

@@ -142,7 +142,7 @@ TEST(ReportPageTest, RunReport) {
   EXPECT_EQ(ReportConfigPath(run.path(), kind), run / "config.yaml");
   ReplayTrack track;
   track.trajectory = io::LoadTrajectory(files[0]);
-  const std::string html = FormatReportPage(run.path(), kind, {track}, world::WorldParams{});
+  const std::string html = FormatReportPage(run.path(), kind, {track}, world::WorldParams{}, true);
   EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
   EXPECT_EQ(Count(html, "<polyline"), 3u);
   EXPECT_NE(html.find("(ROOT (MOVE a0))"), std::string::npos);
@@ -174,7 +174,7 @@ TEST(ReportPageTest, StudyReport) {
   EXPECT_EQ(ReportConfigPath(study.path(), kind), "configs/ball_homing.yaml");
   std::vector<ReplayTrack> tracks(2);
   for (int i = 0; i < 2; ++i) tracks[i].trajectory = io::LoadTrajectory(files[i]);
-  const std::string html = FormatReportPage(study.path(), kind, tracks, world::WorldParams{});
+  const std::string html = FormatReportPage(study.path(), kind, tracks, world::WorldParams{}, true);
   EXPECT_NE(html.find("<h2>Transfer study</h2>"), std::string::npos);
   EXPECT_NE(html.find("<h2>controllers.csv</h2>"), std::string::npos);
   EXPECT_NE(html.find("<h2>trials.csv</h2>"), std::string::npos);
@@ -183,7 +183,7 @@ TEST(ReportPageTest, StudyReport) {
   // A broken table is an error naming the file and line.
   io::WriteFileAtomic(study / "trials.csv", "a,b\n1\n");
   try {
-    FormatReportPage(study.path(), kind, {}, world::WorldParams{});
+    FormatReportPage(study.path(), kind, {}, world::WorldParams{}, true);
     ADD_FAILURE() << "no error";
   } catch (const InputError& e) {
     EXPECT_EQ(e.line(), 2);
