@@ -12,7 +12,9 @@
 #include <vector>
 
 #include "cli/command.h"
+#include "cli/replay_frames.h"
 #include "config/render_config.h"
+#include "config/scene_config.h"
 #include "core/error.h"
 #include "io/files.h"
 #include "io/trajectory_reader.h"
@@ -60,17 +62,17 @@ int RunReplay(const ReplayCliOptions& o) {
   page.title = o.title.empty()
                    ? fmt::format("evoball replay: {}", tracks.front().trajectory.meta.task)
                    : o.title;
-  const report::ReplayScene scene = report::LoadReplayScene(o.config, o.sets, o.appearance);
+  const config::SceneConfig scene = config::LoadSceneConfig(o.config, o.sets, o.appearance);
   page.goal_starts_black = scene.appearance.goal_starts_black;
   // Checks the page data before the (slow) rendering.
   report::ReplayViewerHtml(tracks, scene.world, page);
   if (!o.no_camera) {
     setenv("LP_NUM_THREADS", "0", 0);  // llvmpipe on the calling thread: fastest for tiny images
-    report::ReplayRenderOptions render;
+    vision::ReplayRenderOptions render;
     render.motion = !o.still && scene.camera.motion_blur;
     render.seed = o.seed;
     std::string why;
-    if (!report::AddReplayFrames(scene, render, &tracks, &why))
+    if (!AddReplayFrames(scene, render, &tracks, &why))
       std::fprintf(stderr,
                    "evoball: warning: no camera frames (%s); the page shows the pitch only "
                    "(--no-camera silences this)\n",

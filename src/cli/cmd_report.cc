@@ -12,7 +12,9 @@
 #include <vector>
 
 #include "cli/command.h"
+#include "cli/replay_frames.h"
 #include "config/render_config.h"
+#include "config/scene_config.h"
 #include "io/files.h"
 #include "io/trajectory_reader.h"
 #include "report/replay_page.h"
@@ -43,15 +45,16 @@ int RunReport(const ReportCliOptions& o) {
     track.label = fmt::format("{} \u00b7 {}", track.trajectory.meta.backend, path);
     tracks.push_back(std::move(track));
   }
-  const std::string config = o.config.empty() ? report::ReportConfigPath(o.dir, kind) : o.config;
-  const report::ReplayScene scene = report::LoadReplayScene(config, o.sets, o.appearance);
+  const std::string config_path =
+      o.config.empty() ? report::ReportConfigPath(o.dir, kind) : o.config;
+  const config::SceneConfig scene = config::LoadSceneConfig(config_path, o.sets, o.appearance);
   if (!tracks.empty() && !o.no_camera) {
     setenv("LP_NUM_THREADS", "0", 0);  // llvmpipe on the calling thread: fastest for tiny images
-    report::ReplayRenderOptions render;
+    vision::ReplayRenderOptions render;
     render.motion = scene.camera.motion_blur;
     render.seed = o.seed;
     std::string why;
-    if (!report::AddReplayFrames(scene, render, &tracks, &why))
+    if (!AddReplayFrames(scene, render, &tracks, &why))
       std::fprintf(stderr, "evoball: warning: no camera frames (%s)\n", why.c_str());
   }
   const std::string html = report::FormatReportPage(o.dir, kind, tracks, scene.world,

@@ -5,22 +5,14 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
-#include <memory>
 #include <nlohmann/json.hpp>
 
-#include "config/config_reader.h"
-#include "config/render_config.h"
-#include "config/world_config.h"
 #include "core/error.h"
-#include "core/rng.h"
-#include "core/types.h"
-#include "render/factory.h"
 #include "report/web_assets.h"
 #include "world/visibility.h"
 
 namespace evoball::report {
 
-using config::ConfigReader;
 namespace {
 
 // The data as JSON text, safe inside a <script> element: "<" only occurs inside strings, where
@@ -108,77 +100,6 @@ std::string Base64(std::span<const std::uint8_t> bytes) {
     out += '=';
   }
   return out;
-}
-
-void RenderReplayFrames(render::LineCamera& camera, const world::WorldParams& world,
-                        const ReplayRenderOptions& options, ReplayTrack* track) {
-  EVOBALL_CHECK(options.substeps >= 2, "need at least two substeps");
-  const int pixels = camera.params().output_pixels;
-  track->frame_pixels = pixels;
-  track->frames.clear();
-  render::Lighting lighting;
-  lighting.level = options.light;
-  render::Frame frame;
-  std::vector<world::Substep> substeps(options.substeps);
-  const double step_s = world.robot.control_step_s;
-  for (const tasks::TrialRecord& trial : track->trajectory.trials) {
-    std::vector<std::uint8_t> bytes;
-    bytes.reserve(trial.points.size() * pixels);
-    for (std::size_t i = 0; i < trial.points.size(); ++i) {
-      const tasks::TrajectoryPoint& p = trial.points[i];
-      Rng rng = Rng::Derive(options.seed, {0x5245504cULL, static_cast<std::uint64_t>(trial.trial),
-                                           static_cast<std::uint64_t>(p.step)});  // "REPL"
-      if (options.motion && i > 0) {
-        const tasks::TrajectoryPoint& q = trial.points[i - 1];
-        const double turn = WrapAngle(p.robot.theta - q.robot.theta);
-        for (int k = 0; k < options.substeps; ++k) {
-          const double s = static_cast<double>(k) / (options.substeps - 1);
-          world::Substep& sub = substeps[k];
-          sub.t_s = s * step_s;
-          sub.robot = {q.robot.x + s * (p.robot.x - q.robot.x),
-                       q.robot.y + s * (p.robot.y - q.robot.y), q.robot.theta + s * turn};
-          sub.ball = q.ball + s * (p.ball - q.ball);
-        }
-        camera.RenderMotion(substeps, true, lighting, rng, &frame);
-      } else {
-        camera.Render(p.robot, &p.ball, lighting, rng, &frame);
-      }
-      EVOBALL_CHECK(static_cast<int>(frame.pixels.size()) == pixels, "frame size");
-      bytes.insert(bytes.end(), frame.pixels.begin(), frame.pixels.end());
-    }
-    track->frames.push_back(std::move(bytes));
-  }
-}
-
-ReplayScene LoadReplayScene(const std::string& config_path, const std::vector<std::string>& sets,
-                            const std::string& appearance_path) {
-  ReplayScene scene;
-  config::ConfigReader root = config_path.empty() ? ConfigReader::FromString("{}", "--set")
-                                                  : ConfigReader::FromFile(config_path);
-  for (const std::string& s : sets) root.ApplyOverride(s);
-  if (root.Has("world")) {
-    config::ConfigReader section = root.Child("world");
-    scene.world = config::ReadWorldParams(section);
-  }
-  if (root.Has("camera")) {
-    config::ConfigReader section = root.Child("camera");
-    config::ReadCameraConfig(section, &scene.camera, &scene.world.robot);
-  }
-  scene.appearance = config::LoadAppearance(appearance_path);
-  return scene;
-}
-
-bool AddReplayFrames(const ReplayScene& scene, const ReplayRenderOptions& options,
-                     std::vector<ReplayTrack>* tracks, std::string* why) {
-  std::unique_ptr<render::LineCamera> camera;
-  try {
-    camera = render::MakeLineCamera(scene.camera, scene.world, scene.appearance);
-  } catch (const render::RenderUnavailable& e) {
-    if (why) *why = e.what();
-    return false;
-  }
-  for (ReplayTrack& track : *tracks) RenderReplayFrames(*camera, scene.world, options, &track);
-  return true;
 }
 
 std::string ReplayViewerHtml(const std::vector<ReplayTrack>& tracks,

@@ -4,7 +4,8 @@
 /// recorded trajectories side by side: the pitch from above with goal, centre spot, robot, ball
 /// and the thesis's tracer dashes (figures 8.3, 8.6), a time slider, play/pause and speed, and
 /// under each pitch the camera strip of each step with the virtual sensors' outputs, IRs and
-/// motor command. The data goes into the page as JSON, camera frames as base64 bytes.
+/// motor command. The data goes into the page as JSON, camera frames as base64 bytes. The frames
+/// come as data (vision/replay_frames.h renders them): this layer never renders.
 
 #include <cstdint>
 #include <span>
@@ -13,7 +14,6 @@
 #include <vector>
 
 #include "io/trajectory_reader.h"
-#include "render/line_camera.h"
 #include "world/params.h"
 
 namespace evoball::report {
@@ -37,39 +37,6 @@ struct ReplayOptions {
   /// (render::SceneAppearance::goal_starts_black), not a URL parameter.
   bool goal_starts_black = true;
 };
-
-/// How RenderReplayFrames makes a frame.
-struct ReplayRenderOptions {
-  bool motion = true;      ///< motion blur along poses interpolated from the previous step
-  int substeps = 9;        ///< poses per control step for motion blur (>= 2)
-  double light = 1.0;      ///< global light level (1 = the room's normal light)
-  std::uint64_t seed = 1;  ///< noise seed; each frame's Rng derives from (seed, trial, step)
-};
-
-/// Renders the camera frame of every recorded step of every trial of track from the recorded
-/// robot and ball poses (the original frames are not recorded: noise and, with motion, the path
-/// within a step are re-synthesised). Sets track->frames and frame_pixels.
-void RenderReplayFrames(render::LineCamera& camera, const world::WorldParams& world,
-                        const ReplayRenderOptions& options, ReplayTrack* track);
-
-/// What the frames are rendered with: geometry, camera sensor and appearance.
-struct ReplayScene {
-  world::WorldParams world;            ///< geometry (`world:` section)
-  render::CameraParams camera;         ///< camera sensor (`camera:` section)
-  render::SceneAppearance appearance;  ///< reflectances (appearance file)
-};
-
-/// Reads the `world:` and `camera:` sections of a config (other keys are left alone: any
-/// experiment config or a run's config.yaml will do) after the `--set` overrides, and the
-/// appearance file. An empty config_path gives the defaults (overrides still apply).
-ReplayScene LoadReplayScene(const std::string& config_path, const std::vector<std::string>& sets,
-                            const std::string& appearance_path);
-
-/// Makes a camera for scene and renders the frames of every track (RenderReplayFrames). When no
-/// off-screen GL context can be made, leaves the tracks without frames, returns false and puts
-/// the reason into *why.
-bool AddReplayFrames(const ReplayScene& scene, const ReplayRenderOptions& options,
-                     std::vector<ReplayTrack>* tracks, std::string* why);
 
 /// The viewer as an HTML fragment (style, panels and script) for a page body; at most one per
 /// page. Throws InputError (naming the track's file) for a track without trials, frames that do

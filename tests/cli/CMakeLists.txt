@@ -9,6 +9,7 @@ if(cli_browser_tests)
 endif()
 if(cli_tests)
   evoball_test(cli_test SOURCES ${cli_tests} ${PROJECT_SOURCE_DIR}/src/cli/cli_progress.cc
+               ${PROJECT_SOURCE_DIR}/src/cli/cli_replay_frames.cc
                LIBS evoball_report evoball_app evoball_io evoball_config evoball_tasks evoball_vision evoball_render evoball_sim_bullet
                     evoball_sim_lut evoball_world evoball_gp evoball_core fmt::fmt spdlog::spdlog
                     nlohmann_json::nlohmann_json)

@@ -10,7 +10,6 @@
 
 #include "core/error.h"
 #include "core/hash.h"
-#include "render/factory.h"
 #include "world/visibility.h"
 
 namespace evoball::report {
@@ -220,34 +219,6 @@ TEST(ReplayPageTest, GoldenHash) {
   h.Add(html);
   EXPECT_EQ(h.value(), 0xe32aea0c5cf58adfULL)
       << std::hex << h.value() << " (" << std::dec << html.size() << " bytes)";
-}
-
-TEST(ReplayPageTest, RendersEveryStepFromThePoses) {
-  std::string why;
-  if (!render::RenderAvailable(&why)) GTEST_SKIP() << "no off-screen rendering here: " << why;
-  ReplayScene scene;
-  scene.camera.output_pixels = 32;
-  std::vector<ReplayTrack> a = Tracks(false), b = Tracks(false);
-  ReplayRenderOptions options;
-  ASSERT_TRUE(AddReplayFrames(scene, options, &a, &why)) << why;
-  ASSERT_TRUE(AddReplayFrames(scene, options, &b, &why)) << why;
-  ASSERT_EQ(a[0].frame_pixels, 32);
-  ASSERT_EQ(a[0].frames.size(), 2u);
-  EXPECT_EQ(a[0].frames[0].size(), 11u * 32u);
-  EXPECT_EQ(a[0].frames, b[0].frames);  // deterministic
-  // Step 0 of trial 0 faces the ball 0.3 m ahead: the bright ball fills the middle of the image
-  // (between the dark goal stripes behind it), and the view changes as the robot drives on.
-  const auto mean = [](const std::vector<std::uint8_t>& f, int step, int from, int to) {
-    double s = 0.0;
-    for (int i = from; i < to; ++i) s += f[step * 32 + i];
-    return s / (to - from);
-  };
-  EXPECT_GT(mean(a[0].frames[0], 0, 13, 19), mean(a[0].frames[0], 0, 0, 4) + 30.0);
-  EXPECT_GT(mean(a[0].frames[0], 0, 13, 19), mean(a[0].frames[0], 0, 28, 32) + 30.0);
-  EXPECT_NE(std::vector<std::uint8_t>(a[0].frames[0].begin(), a[0].frames[0].begin() + 32),
-            std::vector<std::uint8_t>(a[0].frames[0].end() - 32, a[0].frames[0].end()));
-  const std::string html = FormatReplayPage(a, scene.world, ReplayOptions{});
-  EXPECT_EQ(PageData(html)["tracks"][0]["pixels"], 32);
 }
 
 }  // namespace
