@@ -14,6 +14,7 @@
 #include "core/error.h"
 #include "io/dataset_io.h"
 #include "render/factory.h"
+#include "report/dataset_card.h"
 #include "vision/camera_renderer.h"
 #include "vision/dataset.h"
 
@@ -51,8 +52,9 @@ int RunDataset(const DatasetOptions& o) {
       o.threads);
   const double render_s = Seconds(t1);
   const auto t2 = std::chrono::steady_clock::now();
-  io::WriteDataset(dataset, o.out, fmt::format("evoball {} ({})", BuildVersion(), BuildCommit()),
-                   o.force);
+  const std::string generator = fmt::format("evoball {} ({})", BuildVersion(), BuildCommit());
+  io::WriteDataset(dataset, o.out, generator, o.force,
+                   report::DatasetPresentationFiles(dataset, generator));
   const double write_s = Seconds(t2);
   fmt::print("dataset: {} images ({} ball, {} goal, {} ball_goal, {} background) at {} pixels\n",
              dataset.size(), config.counts.per_category[0], config.counts.per_category[1],

@@ -11,14 +11,11 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
 #include "core/error.h"
 #include "core/hash.h"
 #include "io/files.h"
-#include "world/visibility.h"
 
 namespace evoball::io {
 
@@ -257,62 +254,6 @@ std::vector<int> ParseSplit(const std::string& file, const std::string& text, in
   return out;
 }
 
-std::string CardText(const vision::Dataset& d, const std::string& generator) {
-  std::array<int, kNumCategories> per_cat{};
-  std::map<int, int> per_class;
-  std::array<int, 4> per_proc{};
-  int shaded = 0, spinning = 0;
-  for (const auto& r : d.records) {
-    ++per_cat[static_cast<std::size_t>(r.category)];
-    ++per_class[r.image_class];
-    ++per_proc[static_cast<std::size_t>(r.procedure)];
-    shaded += r.scene.shade != vision::Shade::kNone ? 1 : 0;
-    spinning += r.scene.spin_dps != 0.0 ? 1 : 0;
-  }
-  std::string s;
-  auto out = std::back_inserter(s);
-  fmt::format_to(out, "# Dataset card\n\n");
-  fmt::format_to(out,
-                 "Synthetic K213 line images rendered headless by `{}` from the generator config "
-                 "in `config.yaml` (seed {}). Sampling follows section 6.4 of the thesis: sweeps "
-                 "turning past the ball in {} degree steps and reversing away from it; the same "
-                 "for the goal at offsets from its centre line; goal sweeps at a coarser scale "
-                 "with the ball placed in front; background images. Light varies per placement "
-                 "({} to {}), and objects are shaded intermittently (p = {}). Labels come from "
-                 "the world model's visibility geometry (world::ComputeView).\n\n",
-                 generator, d.config.seed, d.config.sampling.sweep_step_deg,
-                 d.config.lighting.light_min, d.config.lighting.light_max,
-                 d.config.lighting.shade_probability);
-  fmt::format_to(out, "- images: {} at {} pixels\n", d.size(), fmt::join(d.pixels, ", "));
-  fmt::format_to(out, "- shaded images: {}; spinning images: {}\n\n", shaded, spinning);
-  fmt::format_to(out, "## Categories\n\n| category | images |\n|---|---|\n");
-  for (int k = 0; k < kNumCategories; ++k)
-    fmt::format_to(out, "| {} | {} |\n", vision::CategoryName(static_cast<Category>(k)),
-                   per_cat[static_cast<std::size_t>(k)]);
-  fmt::format_to(out, "\n## Procedures\n\n| procedure | images |\n|---|---|\n");
-  for (int k = 0; k < 4; ++k)
-    fmt::format_to(out, "| {} | {} |\n", vision::ProcedureName(static_cast<vision::Procedure>(k)),
-                   per_proc[static_cast<std::size_t>(k)]);
-  fmt::format_to(out,
-                 "\n## Splits\n\n| split | images | ball | goal | ball_goal | background |\n"
-                 "|---|---|---|---|---|---|\n");
-  for (const auto& sp : d.splits) {
-    std::array<int, kNumCategories> c{};
-    for (int i : sp.indices) ++c[static_cast<std::size_t>(d.records[i].category)];
-    fmt::format_to(out, "| {} | {} | {} | {} | {} | {} |\n", sp.name, sp.indices.size(), c[0], c[1],
-                   c[2], c[3]);
-  }
-  fmt::format_to(out,
-                 "\nTraining-side splits (train, goal_train), validation-side splits "
-                 "(validation, goal_validation) and test never share an image or pose.\n");
-  fmt::format_to(out,
-                 "\n## Image classes (section 6.1)\n\n| class | name | images |\n|---|---|---|\n");
-  for (const auto& [cls, n] : per_class)
-    fmt::format_to(out, "| {} | {} | {} |\n", cls, world::ImageClassName(cls), n);
-  fmt::format_to(out, "\nClass names: world::ImageClassName; files and columns: docs/vision.md.\n");
-  return s;
-}
-
 }  // namespace
 
 vision::DatasetConfig ReadDatasetConfig(ConfigReader& root) {
@@ -459,42 +400,8 @@ std::string LabelsCsv(const std::vector<vision::ImageRecord>& records) {
   return s;
 }
 
-std::string ContactSheetPng(const vision::Dataset& d, Category category, int max_images) {
-  int best = 0;
-  for (std::size_t r = 1; r < d.pixels.size(); ++r)
-    if (d.pixels[r] > d.pixels[static_cast<std::size_t>(best)]) best = static_cast<int>(r);
-  const int pixels = d.pixels[static_cast<std::size_t>(best)];
-  std::vector<int> chosen;
-  for (const auto& rec : d.records) {
-    if (rec.category != category) continue;
-    chosen.push_back(rec.index);
-  }
-  // An even spread over the category rather than the first few of one sweep.
-  std::vector<int> picked;
-  const int n = static_cast<int>(chosen.size());
-  const int m = std::min(n, max_images);
-  for (int j = 0; j < m; ++j)
-    picked.push_back(
-        chosen[static_cast<std::size_t>(static_cast<long long>(j) * n / std::max(m, 1))]);
-  constexpr int kScale = 512;  // sheet width, pixels
-  constexpr int kRow = 10;     // strip height
-  constexpr int kGap = 2;
-  const int rows = std::max(1, static_cast<int>(picked.size()));
-  cv::Mat sheet(rows * (kRow + kGap), kScale, CV_8UC1, cv::Scalar(128));
-  for (int j = 0; j < static_cast<int>(picked.size()); ++j) {
-    const auto strip = d.Image(best, picked[static_cast<std::size_t>(j)]);
-    for (int x = 0; x < kScale; ++x) {
-      const std::uint8_t v = strip[static_cast<std::size_t>(x * pixels / kScale)];
-      for (int y = 0; y < kRow; ++y) sheet.at<std::uint8_t>(j * (kRow + kGap) + y, x) = v;
-    }
-  }
-  std::vector<std::uint8_t> png;
-  cv::imencode(".png", sheet, png);
-  return std::string(png.begin(), png.end());
-}
-
 void WriteDataset(const vision::Dataset& d, const std::string& dir, const std::string& generator,
-                  bool force) {
+                  bool force, const std::vector<NamedFile>& presentation) {
   FolderWriter w(dir, force);
   nlohmann::ordered_json meta;
   meta["format"] = "evoball-dataset";
@@ -522,11 +429,7 @@ void WriteDataset(const vision::Dataset& d, const std::string& dir, const std::s
         per_cat[static_cast<std::size_t>(k)];
   w.Add("config.yaml", DatasetConfigYaml(d.config));
   w.Add("dataset.json", meta.dump(2) + "\n");
-  w.Add("card.md", CardText(d, generator));
-  for (int k = 0; k < kNumCategories; ++k) {
-    const auto c = static_cast<Category>(k);
-    w.Add(fmt::format("contact_{}.png", vision::CategoryName(c)), ContactSheetPng(d, c, 48));
-  }
+  for (const NamedFile& f : presentation) w.Add(f.name, f.bytes);
   w.Commit();
 }
 

@@ -2,9 +2,11 @@
 /// @file Dataset folders (docs/vision.md): the generator config (configs/datasets/*.yaml) and the
 /// folder `evoball dataset` writes and training reads: packed 8-bit images per resolution,
 /// labels.csv (one row per image), splits/<name>.txt, the resolved config with its seed,
-/// dataset.json, checksums.txt (FNV-1a 64 of every file), a dataset card and PNG contact sheets.
+/// dataset.json, checksums.txt (FNV-1a 64 of every file) and the presentation files it is given
+/// (a dataset card and PNG contact sheets: report/dataset_card.h).
 
 #include <string>
+#include <vector>
 
 #include "config/config_reader.h"
 #include "vision/dataset.h"
@@ -22,12 +24,20 @@ vision::DatasetConfig LoadDatasetConfig(const std::string& path,
 /// The config as YAML text that ReadDatasetConfig reads back to the same struct.
 std::string DatasetConfigYaml(const vision::DatasetConfig& config);
 
+/// A file of a folder: its name relative to the folder and its bytes.
+struct NamedFile {
+  std::string name;   ///< relative path inside the folder
+  std::string bytes;  ///< contents
+};
+
 /// Writes the dataset folder at dir, whole or not at all: files go to a sibling temporary
-/// folder which is renamed into place. An existing non-empty dir is an InputError unless force
-/// (then it is replaced). generator names the program (version, commit) for dataset.json.
-/// Contents depend only on the dataset (no times, hosts or thread counts).
+/// folder which is renamed into place. presentation files (card, contact sheets) are written
+/// and checksummed with the formats; reading does not need them. An existing non-empty dir is an
+/// InputError unless force (then it is replaced). generator names the program (version, commit) for
+/// dataset.json. Contents depend only on the dataset (no times, hosts or thread counts).
 void WriteDataset(const vision::Dataset& dataset, const std::string& dir,
-                  const std::string& generator, bool force);
+                  const std::string& generator, bool force,
+                  const std::vector<NamedFile>& presentation = {});
 
 /// Reads a dataset folder and checks every checksum, the label rows and the splits. Throws
 /// InputError naming the file (and line, key) on a missing file, a checksum mismatch, a
@@ -36,10 +46,5 @@ vision::Dataset ReadDataset(const std::string& dir);
 
 /// The labels as CSV text (header plus one row per image), as written to labels.csv.
 std::string LabelsCsv(const std::vector<vision::ImageRecord>& records);
-
-/// A PNG contact sheet (bytes) of up to max_images images of one category at the highest
-/// stored resolution: each strip scaled up, one under another.
-std::string ContactSheetPng(const vision::Dataset& dataset, vision::Category category,
-                            int max_images);
 
 }  // namespace evoball::io

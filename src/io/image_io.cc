@@ -22,6 +22,16 @@ std::string EncodeStripPng(std::span<const std::uint8_t> pixels, int scale_x, in
   return std::string(bytes.begin(), bytes.end());
 }
 
+std::string EncodeGreyPng(std::span<const std::uint8_t> pixels, int width, int height) {
+  EVOBALL_CHECK(
+      width >= 1 && height >= 1 && pixels.size() == static_cast<std::size_t>(width) * height,
+      "bad grey image size");
+  const cv::Mat image(height, width, CV_8UC1, const_cast<std::uint8_t*>(pixels.data()));
+  std::vector<std::uint8_t> bytes;
+  if (!cv::imencode(".png", image, bytes)) throw InputError("OpenCV cannot encode a PNG");
+  return std::string(bytes.begin(), bytes.end());
+}
+
 std::string StripCsv(std::span<const std::uint8_t> pixels) {
   std::string out = "pixel,value\n";
   for (std::size_t i = 0; i < pixels.size(); ++i)

@@ -11,6 +11,9 @@ namespace evoball::io {
 /// PNG bytes of a grey strip: pixel i becomes a block scale_x wide and height tall (both >= 1).
 std::string EncodeStripPng(std::span<const std::uint8_t> pixels, int scale_x, int height);
 
+/// PNG bytes of a grey image: width * height grey levels, row-major, top row first.
+std::string EncodeGreyPng(std::span<const std::uint8_t> pixels, int width, int height);
+
 /// CSV text of a strip: a header "pixel,value" then one line per pixel.
 std::string StripCsv(std::span<const std::uint8_t> pixels);
 

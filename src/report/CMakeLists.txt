@@ -1,8 +1,8 @@
-# report: self-contained HTML pages (replay viewer, run and study reports) and transfer summaries.
-# It never renders: camera frames come as data (vision/replay_frames.h).
+# report: self-contained HTML pages (replay viewer, run and study reports), transfer summaries and
+# dataset cards. It never renders: camera frames come as data (vision/replay_frames.h).
 evoball_glob_layer(report ${CMAKE_CURRENT_SOURCE_DIR}
                    LIBS evoball_io evoball_config evoball_core evoball_gp evoball_world
-                        evoball_tasks fmt::fmt nlohmann_json::nlohmann_json)
+                        evoball_vision evoball_tasks fmt::fmt nlohmann_json::nlohmann_json)
 
 # The pages' CSS and JavaScript are real files under assets/web/, embedded at build time: each is
 # read into a raw string literal of a generated source (web_assets.h declares them). Editing an

@@ -51,8 +51,7 @@ TEST(DatasetIo, WritesAndReadsBackTheSameDataset) {
   WriteDataset(d, dir / "ds", "test", false);
   for (const char* f :
        {"images_16.u8", "images_32.u8", "images_64.u8", "labels.csv", "config.yaml", "dataset.json",
-        "card.md", "checksums.txt", "contact_ball.png", "contact_background.png",
-        "splits/train.txt", "splits/test.txt", "splits/goal_validation.txt"})
+        "checksums.txt", "splits/train.txt", "splits/test.txt", "splits/goal_validation.txt"})
     EXPECT_TRUE(FileExists(dir / ("ds/" + std::string(f)))) << f;
   const vision::Dataset r = ReadDataset(dir / "ds");
   EXPECT_EQ(r.pixels, d.pixels);
