@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <utility>
 
 #include "config/bullet_config.h"
 #include "config/gp_config.h"
@@ -124,6 +125,28 @@ BackendSetup ReadBackendSetup(ConfigReader& root, const std::string& backend_ove
       sensors.live()
           ? MakeLiveSensorFactoryFromConfig(sensors, camera, setup.world, sensors_section)
           : world::MakeCharacterisedSensorFactory(io::LoadSensorCharacterisation(sensor_paths)));
+  // what the model was built from (all loaded above: the paths resolve).
+  using config::ResolveProjectPath;
+  setup.inputs = {{"tables.ir_wall", ResolveProjectPath(tables.ir_wall)},
+                  {"tables.ir_ball", ResolveProjectPath(tables.ir_ball)},
+                  {"tables.ir_noise", ResolveProjectPath(tables.ir_noise)},
+                  {"tables.odometry", ResolveProjectPath(tables.odometry)}};
+  if (sensors.live()) {
+    for (const auto& [key, name] : {std::pair{"ball_detector", &sensors.ball_detector},
+                                    std::pair{"goal_detector", &sensors.goal_detector},
+                                    std::pair{"ball_position", &sensors.ball_position}})
+      if (!name->empty())
+        setup.inputs.push_back({std::string("sensors.") + key, io::ResolveSensorPath(*name)});
+    setup.inputs.push_back(
+        {"sensors.appearance", ResolveAppearance(sensors_section, sensors.appearance)});
+  } else {
+    setup.inputs.push_back(
+        {"sensor_tables.ball_detector", ResolveProjectPath(sensor_paths.ball_detector)});
+    setup.inputs.push_back(
+        {"sensor_tables.goal_detector", ResolveProjectPath(sensor_paths.goal_detector)});
+    setup.inputs.push_back(
+        {"sensor_tables.ball_position", ResolveProjectPath(sensor_paths.ball_position)});
+  }
   auto model = setup.model;
   if (setup.name == "lut")
     setup.factory = [lut, model] { return sim::MakeLutBackend(lut, model); };
@@ -179,14 +202,16 @@ tasks::RobotTaskConfig ReadRobotTaskConfig(ConfigReader& root, const tasks::Robo
   return config;
 }
 
-std::unique_ptr<tasks::RobotExperiment> MakeRobotExperimentWith(
-    ConfigReader& root, const std::string& backend_override) {
+std::unique_ptr<tasks::RobotExperiment> MakeRobotExperimentWith(ConfigReader& root,
+                                                                const std::string& backend_override,
+                                                                std::vector<InputFile>* inputs) {
   std::string task;
   root.ReadRequired("task", &task);
   const tasks::RobotTaskKind* kind = tasks::FindRobotTaskKind(task);
   if (!kind) root.Fail("task", fmt::format("'{}' is not a robot task", task));
   BackendSetup backend;
   tasks::RobotTaskConfig config = ReadRobotTaskConfig(root, *kind, &backend, backend_override);
+  if (inputs) *inputs = backend.inputs;
   return std::make_unique<tasks::RobotExperiment>(std::move(config), backend.factory,
                                                   &io::BestTrajectoryFiles);
 }

@@ -7,6 +7,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "config/config_reader.h"
 #include "config/lut_config.h"
@@ -34,12 +35,19 @@ world::VirtualSensorFactory MakeLiveSensorFactoryFromConfig(
     const config::SensorSourceConfig& config, const render::CameraParams& camera,
     const world::WorldParams& world, const config::ConfigReader& section);
 
+/// A data file a backend reads (a table, a sensor table, a trained sensor, the appearance).
+struct InputFile {
+  std::string role;  ///< what it is, as its config key: "tables.ir_wall", "sensors.ball_detector"
+  std::string path;  ///< the file read (after config::ResolveProjectPath / io::ResolveSensorPath)
+};
+
 /// The backend part of a config: world geometry, the shared model and a backend factory.
 struct BackendSetup {
   std::string name = "lut";                        ///< `backend:` value
   world::WorldParams world;                        ///< geometry the backend uses
   std::shared_ptr<const world::RobotModel> model;  ///< the shared read-only model
   tasks::BackendFactory factory;                   ///< one backend per call
+  std::vector<InputFile> inputs;  ///< the tables and sensor files the model was built from
 };
 
 /// Reads `backend:` (lut|bullet; backend_override wins when not empty), `world:`, `camera:`,
@@ -56,8 +64,10 @@ tasks::RobotTaskConfig ReadRobotTaskConfig(config::ConfigReader& root,
 /// The experiment maker for the io/experiment_factory.cc table: reads `task:` to pick the kind.
 std::unique_ptr<tasks::Experiment> MakeRobotExperiment(config::ConfigReader& root);
 
-/// Like MakeRobotExperiment, with a backend override (`evoball eval --backend`).
+/// Like MakeRobotExperiment, with a backend override (`evoball eval --backend`); when inputs is
+/// not null, sets it to the data files the backend's model was built from (BackendSetup::inputs).
 std::unique_ptr<tasks::RobotExperiment> MakeRobotExperimentWith(
-    config::ConfigReader& root, const std::string& backend_override);
+    config::ConfigReader& root, const std::string& backend_override,
+    std::vector<InputFile>* inputs = nullptr);
 
 }  // namespace evoball::app

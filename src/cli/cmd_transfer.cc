@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "app/backend_setup.h"
@@ -17,6 +18,7 @@
 #include "config/run_config.h"
 #include "config/task_config.h"
 #include "core/error.h"
+#include "core/hash.h"
 #include "io/files.h"
 #include "io/primitive_file.h"
 #include "io/run_folder.h"
@@ -52,8 +54,56 @@ struct Side {
   std::unique_ptr<tasks::RobotExperiment> experiment;
   std::uint64_t seed = 1;
   std::vector<std::string> sets;
-  std::string sensors = "tables";  // sensors.source
+  std::string sensors = "tables";      // sensors.source
+  std::vector<app::InputFile> inputs;  // the tables and sensor files its model read
 };
+
+// the camera ablations that are on (they act only where frames are rendered).
+std::vector<std::string> CameraAblations(const TransferOptions& o) {
+  std::vector<std::string> a;
+  if (o.no_blur) a.push_back("--no-blur");
+  if (o.no_iris) a.push_back("--no-iris");
+  if (o.no_camera_noise) a.push_back("--no-camera-noise");
+  return a;
+}
+
+// Camera ablations with no side rendering frames cannot change a thing: an error, before
+// anything is written. With one side rendering they act on it alone: a warning per other side,
+// printed and kept for the summary.
+std::vector<std::string> CheckCameraAblations(const TransferOptions& o, const Side& from,
+                                              const Side& to, const std::string& from_label,
+                                              const std::string& to_label) {
+  const std::vector<std::string> flags = CameraAblations(o);
+  if (flags.empty()) return {};
+  if (from.sensors != "live" && to.sensors != "live")
+    throw InputError(
+        "", 0, flags.front(),
+        fmt::format("changes nothing here: no frames are rendered (sensors.source is '{}' for {} "
+                    "and '{}' for {}: the virtual sensors come from characterisation tables); "
+                    "render them with --set sensors.source=live (or --set-to for one side)",
+                    from.sensors, from_label, to.sensors, to_label));
+  std::vector<std::string> warnings;
+  for (const auto& [side, label] : {std::pair{&from, &from_label}, std::pair{&to, &to_label}})
+    if (side->sensors != "live")
+      for (const std::string& f : flags)
+        warnings.push_back(
+            fmt::format("`{}`: no effect on {}: no frames rendered (sensors.source: "
+                        "{})",
+                        f, *label, side->sensors));
+  for (const std::string& w : warnings) fmt::print(stderr, "evoball: warning: {}\n", w);
+  return warnings;
+}
+
+// the files a side read, with the FNV-1a 64 hashes of their bytes.
+std::vector<report::StudyInput> HashedInputs(const std::vector<app::InputFile>& inputs) {
+  std::vector<report::StudyInput> out;
+  for (const app::InputFile& f : inputs) {
+    Fnv1a h;
+    h.Add(io::ReadFile(f.path));
+    out.push_back({f.role, f.path, fmt::format("{:016x}", h.value())});
+  }
+  return out;
+}
 
 // the ablation flags that are on, as they appear on the command line.
 std::vector<std::string> Ablations(const TransferOptions& o) {
@@ -90,7 +140,7 @@ Side MakeSide(const TransferOptions& o, const std::string& backend,
     config::ConfigReader s = root.Child("sensors");
     if (s.Has("source")) s.Read("source", &side.sensors);
   }
-  side.experiment = app::MakeRobotExperimentWith(root, backend);
+  side.experiment = app::MakeRobotExperimentWith(root, backend, &side.inputs);
   side.seed = config::ReadRunConfig(root).seed;
   root.Finish();
   return side;
@@ -137,6 +187,7 @@ int RunTransfer(const TransferOptions& o, const std::string& command) {
   const bool same = o.from == o.to;
   const std::string from_label = same ? o.from + "-from" : o.from;
   const std::string to_label = same ? o.to + "-to" : o.to;
+  const std::vector<std::string> warnings = CheckCameraAblations(o, from, to, from_label, to_label);
   std::vector<tasks::ControllerTransfer> transfers;
   for (const std::string& controller : o.controllers) {
     tasks::ControllerTransfer t;
@@ -179,6 +230,9 @@ int RunTransfer(const TransferOptions& o, const std::string& command) {
   info.ablations = Ablations(o);
   info.from_sensors = from.sensors;
   info.to_sensors = to.sensors;
+  info.from_inputs = HashedInputs(from.inputs);
+  info.to_inputs = HashedInputs(to.inputs);
+  info.warnings = warnings;
   const std::string summary =
       report::FormatTransferSummary(transfers, config.kind.task, sim2real, info);
   io::WriteFileAtomic(out + "/summary.md", summary);

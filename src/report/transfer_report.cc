@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "core/statistics.h"
 
@@ -154,7 +155,9 @@ std::string FormatTransferSummary(const std::vector<tasks::ControllerTransfer>& 
   std::string ablations;
   for (const auto& a : info.ablations)
     ablations += (ablations.empty() ? "" : ", ") + ("`" + a + "`");
-  md += fmt::format("- ablations: {}\n\n", ablations.empty() ? std::string("none") : ablations);
+  md += fmt::format("- ablations: {}\n", ablations.empty() ? std::string("none") : ablations);
+  for (const auto& w : info.warnings) md += "- warning: " + w + "\n";
+  md += "\n";
   md += fmt::format(
       "| controller | trials | fitness in {} | fitness in {} | Welch p | Hedges g | "
       "success {} | success {} |",
@@ -206,6 +209,13 @@ std::string FormatTransferSummary(const std::vector<tasks::ControllerTransfer>& 
       "\nWelch's t-test compares the per-trial fitness in the two backends (two-sided); "
       "Hedges' g is the difference of means over the pooled sd, small-sample corrected "
       "(positive: better in the first backend).\n";
+  md +=
+      "\n## Files each side read\n\nTables and sensors as loaded, with the FNV-1a 64 hash of "
+      "each file's bytes:\n\n| side | role | file | FNV-1a 64 |\n|---|---|---|---|\n";
+  for (const auto& [side, inputs] :
+       {std::pair{&from, &info.from_inputs}, std::pair{&to, &info.to_inputs}})
+    for (const StudyInput& f : *inputs)
+      md += fmt::format("| {} | `{}` | `{}` | `{}` |\n", *side, f.role, f.path, f.hash);
   return md;
 }
 

@@ -10,6 +10,13 @@
 
 namespace evoball::report {
 
+/// A data file one side of a study read (a table, a sensor table, a trained sensor).
+struct StudyInput {
+  std::string role;  ///< its config key, e.g. "tables.ir_wall", "sensors.goal_detector"
+  std::string path;  ///< the file read
+  std::string hash;  ///< FNV-1a 64 of its bytes, 16 hex digits
+};
+
 /// What the study was (printed at the top of the summary).
 struct TransferStudyInfo {
   std::string config;                   ///< the experiment config
@@ -21,6 +28,10 @@ struct TransferStudyInfo {
   std::vector<std::string> ablations;   ///< ablation flags that were on (e.g. "--no-blur")
   std::string from_sensors = "tables";  ///< the `from` backend's sensors.source (tables, live)
   std::string to_sensors = "tables";    ///< the `to` backend's sensors.source
+  std::vector<StudyInput> from_inputs;  ///< the files the `from` backend read
+  std::vector<StudyInput> to_inputs;    ///< the files the `to` backend read
+  /// Flags or overrides that could not change one side ("`--no-blur`: no effect on lut: ...").
+  std::vector<std::string> warnings;
 };
 
 /// trials.csv: one row per controller, backend and trial with fitness, verdict and behaviour.
@@ -30,7 +41,8 @@ std::string FormatTransferTrialsCsv(const std::vector<tasks::ControllerTransfer>
 /// Hedges' g, success counts, behaviour medians and detector accuracies.
 std::string FormatTransferControllersCsv(const std::vector<tasks::ControllerTransfer>& transfers,
                                          tasks::Task task);
-/// summary.md: the study, the per-controller table, the Sim2Real correlation.
+/// summary.md: the study (with its warnings), the per-controller table, the Sim2Real
+/// correlation and the files each side read, with their hashes.
 std::string FormatTransferSummary(const std::vector<tasks::ControllerTransfer>& transfers,
                                   tasks::Task task, const tasks::Sim2Real& sim2real,
                                   const TransferStudyInfo& info);

@@ -77,6 +77,29 @@ TEST(TransferReportTest, SummaryRecordsSensorsAblationsAndTheTable) {
   EXPECT_NE(plain.find("- ablations: none"), std::string::npos);
 }
 
+TEST(TransferReportTest, SummaryNamesTheFilesEachSideReadAndItsWarnings) {
+  const auto ts = TwoControllers("lut", "bullet");
+  TransferStudyInfo info;
+  info.task = "push_to_goal_monolithic";
+  info.from_inputs = {{"sensor_tables.goal_detector", "data/sensors/g.yaml", "00000000000000aa"}};
+  info.to_inputs = {{"sensors.goal_detector", "data/sensors/trained/g.yaml", "00000000000000bb"}};
+  info.warnings = {"`--no-blur`: no effect on lut: no frames rendered (sensors.source: tables)"};
+  const std::string md =
+      FormatTransferSummary(ts, tasks::Task::kPushToGoal, tasks::Sim2RealCorrelation(ts), info);
+  EXPECT_NE(md.find("- warning: `--no-blur`: no effect on lut: no frames rendered"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("## Files each side read"), std::string::npos) << md;
+  EXPECT_NE(md.find("| lut | `sensor_tables.goal_detector` | `data/sensors/g.yaml` | "
+                    "`00000000000000aa` |\n"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| bullet | `sensors.goal_detector` | `data/sensors/trained/g.yaml` | "
+                    "`00000000000000bb` |\n"),
+            std::string::npos)
+      << md;
+}
+
 TEST(TransferReportTest, CsvTablesHaveOneRowPerTrialAndPerController) {
   const auto ts = TwoControllers("bullet-from", "bullet-to");
   const std::string trials = FormatTransferTrialsCsv(ts, tasks::Task::kPushToGoal);
