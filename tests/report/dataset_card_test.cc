@@ -53,7 +53,7 @@ TEST(DatasetCardTest, CardCountsTheDataset) {
   EXPECT_EQ(card.rfind("# Dataset card\n", 0), 0u);
   EXPECT_NE(card.find("`evoball test`"), std::string::npos);
   EXPECT_NE(card.find("(seed 5)"), std::string::npos);
-  EXPECT_NE(card.find("- images: 200 at 16, 32, 64\n"), std::string::npos) << card;
+  EXPECT_NE(card.find("- images: 200 at 16, 32, 64 pixels\n"), std::string::npos) << card;
   EXPECT_NE(card.find("| ball | 60 |\n"), std::string::npos);
   EXPECT_NE(card.find("| background | 40 |\n"), std::string::npos);
 }
