@@ -14,6 +14,7 @@
 #include "cli/command.h"
 #include "core/error.h"
 #include "config/config_reader.h"
+#include "report/dataset_card.h"
 #include "io/dataset_import.h"
 #include "io/dataset_io.h"
 #include "io/files.h"
@@ -72,8 +73,8 @@ int RunImport(const ImportOptions& o) {
       o.csv.empty() ? io::ReadImportPng(o.labels, o.png) : io::ReadImportCsv(o.csv);
   const int width = images.pixels;
   const vision::Dataset d = vision::MakeImportedDataset(std::move(images), o.seed, splits);
-  io::WriteDataset(d, o.out, fmt::format("evoball {} ({})", BuildVersion(), BuildCommit()),
-                   o.force);
+  const std::string generator = fmt::format("evoball {} ({})", BuildVersion(), BuildCommit());
+  io::WriteDataset(d, o.out, generator, o.force, report::DatasetPresentationFiles(d, generator));
   const auto& k = d.config.counts.per_category;
   fmt::print("imported: {} images ({} ball, {} goal, {} ball_goal, {} background), {} pixels wide",
              d.size(), k[0], k[1], k[2], k[3], width);

@@ -77,6 +77,29 @@ TEST(TransferReportTest, SummaryRecordsSensorsAblationsAndTheTable) {
   EXPECT_NE(plain.find("- ablations: none"), std::string::npos);
 }
 
+TEST(TransferReportTest, SummaryNamesTheFilesEachSideReadAndItsWarnings) {
+  const auto ts = TwoControllers("lut", "bullet");
+  TransferStudyInfo info;
+  info.task = "push_to_goal_monolithic";
+  info.from_inputs = {{"sensor_tables.goal_detector", "data/sensors/g.yaml", "00000000000000aa"}};
+  info.to_inputs = {{"sensors.goal_detector", "data/sensors/trained/g.yaml", "00000000000000bb"}};
+  info.warnings = {"`--no-blur`: no effect on lut: no frames rendered (sensors.source: tables)"};
+  const std::string md =
+      FormatTransferSummary(ts, tasks::Task::kPushToGoal, tasks::Sim2RealCorrelation(ts), info);
+  EXPECT_NE(md.find("- warning: `--no-blur`: no effect on lut: no frames rendered"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("## Files each side read"), std::string::npos) << md;
+  EXPECT_NE(md.find("| lut | `sensor_tables.goal_detector` | `data/sensors/g.yaml` | "
+                    "`00000000000000aa` |\n"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| bullet | `sensors.goal_detector` | `data/sensors/trained/g.yaml` | "
+                    "`00000000000000bb` |\n"),
+            std::string::npos)
+      << md;
+}
+
 TEST(TransferReportTest, CsvTablesHaveOneRowPerTrialAndPerController) {
   const auto ts = TwoControllers("bullet-from", "bullet-to");
   const std::string trials = FormatTransferTrialsCsv(ts, tasks::Task::kPushToGoal);
@@ -102,7 +125,7 @@ TEST(TransferReportTest, GoldenHash) {
   h.Add(FormatTransferTrialsCsv(ts, tasks::Task::kPushToGoal));
   h.Add(FormatTransferControllersCsv(ts, tasks::Task::kPushToGoal));
   h.Add(FormatTransferSummary(ts, tasks::Task::kPushToGoal, tasks::Sim2RealCorrelation(ts), info));
-  EXPECT_EQ(h.value(), 0x7d041a6fda18f57cULL) << std::hex << h.value();
+  EXPECT_EQ(h.value(), 0x8b626db3125b6402ULL) << std::hex << h.value();
 }
 
 }  // namespace
