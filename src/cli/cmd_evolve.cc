@@ -4,25 +4,22 @@
 #include <fmt/core.h>
 
 #include <algorithm>
-#include <csignal>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <thread>
 #include <vector>
 
-#include "app/experiment_factory.h"
+#include "app/run_session.h"
 #include "cli/build_info.h"
 #include "cli/command.h"
 #include "cli/progress.h"
-#include "config/config_reader.h"
 #include "config/run_config.h"
 #include "core/error.h"
 #include "core/thread_pool.h"
 #include "dist/mpi_evolve.h"
 #include "dist/mpi_session.h"
 #include "gp/evolution.h"
-#include "io/best_file.h"
 #include "io/checkpoint.h"
 #include "io/run_folder.h"
 #include "tasks/experiment.h"
@@ -64,6 +61,11 @@ int RunMpi(const EvolveOptions& o, const std::vector<std::string>& argv) {
   m.commit = BuildCommit();
   if (!o.quiet && session.rank() == 0)
     m.progress = [](const std::string& line) { fmt::print(stderr, "{}\n", line); };
+  if (session.rank() == 0) m.result = [](const std::string& lines) { fmt::print("{}", lines); };
+  if (session.size() == 1)
+    fmt::print(stderr,
+               "evoball: warning: --islands mpi with a single MPI rank (not started by mpirun "
+               "-np K?): running one island\n");
   try {
     const int status = dist::RunMpiEvolve(session, m);
     if (session.rank() == 0 && status == 0)
@@ -83,98 +85,58 @@ int RunMpi(const EvolveOptions& o, const std::vector<std::string>& argv) {
   }
 }
 
-volatile std::sig_atomic_t g_interrupted = 0;
-
-extern "C" void OnInterrupt(int) {
-  g_interrupted = 1;
-  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C kills at once
+app::RunOptions SessionOptions(const EvolveOptions& o, const std::vector<std::string>& argv) {
+  app::RunOptions r;
+  r.config = o.config;
+  r.sets = o.sets;
+  if (o.seed_given) r.seed = o.seed;
+  r.out = o.out;
+  r.resume = o.resume;
+  r.force = o.force;
+  r.command_line = argv;
+  r.version = BuildVersion();
+  r.commit = BuildCommit();
+  return r;
 }
 
 int RunEvolve(const EvolveOptions& o, const std::vector<std::string>& argv) {
-  const bool resuming = !o.resume.empty();
-  if (!resuming && o.config.empty())
-    throw InputError("", 0, "CONFIG", "evolve needs a CONFIG.yaml (or --resume DIR)");
-  const std::optional<std::uint64_t> seed_flag =
-      o.seed_given ? std::optional<std::uint64_t>(o.seed) : std::nullopt;
-
   // 1. everything that can fail on bad input happens before anything is written.
-  std::optional<io::RunFolder> folder;
-  std::string config_text;
-  std::string checkpoint_text;
-  std::optional<config::ConfigReader> root;
-  if (resuming) {
-    folder = io::RunFolder::Open(o.resume);
-    const std::string saved_name = folder->PathOf(io::kConfigFile);
-    config_text = folder->Read(io::kConfigFile);
-    if (!o.config.empty()) {
-      const config::ConfigReader given = config::LoadResolvedConfig(o.config, o.sets, seed_flag);
-      config::RequireSameConfig(config_text, saved_name, given.Dump(),
-                                o.config + " (with --set/--seed)");
-    } else {
-      config::RequireSameConfig(config_text, saved_name,
-                                config::ResolveOver(config_text, saved_name, o.sets, seed_flag),
-                                "the --set/--seed flags");
-    }
-    root = config::ConfigReader::FromString(config_text, saved_name);
-    checkpoint_text = folder->Read(io::kCheckpointFile);
-  } else {
-    root = config::LoadResolvedConfig(o.config, o.sets, seed_flag);
-    config_text = root->Dump();
-  }
-  std::unique_ptr<tasks::Experiment> experiment = app::MakeExperiment(*root);
-  const config::RunConfig run = config::ReadRunConfig(*root);
-  root->Finish();
+  app::RunSession session(SessionOptions(o, argv), /*owner=*/true);
+  tasks::Experiment& experiment = session.experiment();
+  const config::RunConfig& run = session.run();
+  const bool resuming = session.resuming();
 
   const int threads = o.threads > 0
                           ? o.threads
                           : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   ThreadPool pool(threads);
-  const auto primitives = experiment->primitives();
-  gp::Evolution evolution(experiment->gp_params(), primitives, experiment->MakeFitness(pool.size()),
+  const auto primitives = experiment.primitives();
+  gp::Evolution evolution(experiment.gp_params(), primitives, experiment.MakeFitness(pool.size()),
                           &pool, run.seed);
-  if (run.stop_at_max_fitness) evolution.SetTargetFitness(experiment->MaxFitness());
-
-  io::Provenance provenance;
-  provenance.version = BuildVersion();
-  provenance.commit = BuildCommit();
-  provenance.task = experiment->name();
-  provenance.seed = run.seed;
-  provenance.threads = threads;
-  provenance.host = io::HostName();
-  provenance.command_line = argv;
-  provenance.start_time = io::IsoUtcNow();
+  if (const auto target = session.TargetFitness()) evolution.SetTargetFitness(*target);
   if (resuming) {
-    const std::string checkpoint_name = folder->PathOf(io::kCheckpointFile);
-    evolution.LoadState(io::DecodeCheckpoint(checkpoint_text, config_text, checkpoint_name),
-                        checkpoint_name);
-    if (folder->Has(io::kProvenanceFile)) {
-      provenance = io::ParseProvenance(folder->Read(io::kProvenanceFile),
-                                       folder->PathOf(io::kProvenanceFile));
-    }
-    provenance.resumed_at.push_back(io::IsoUtcNow());
-    provenance.resume_command_lines.push_back(argv);
-    provenance.end_time.clear();
-  } else {
-    folder = io::RunFolder::Create(
-        o.out.empty() ? io::DefaultRunFolder(experiment->name(), run.seed) : o.out, o.force);
-    folder->Write(io::kConfigFile, config_text);
+    const std::string checkpoint_name = session.folder().PathOf(io::kCheckpointFile);
+    evolution.LoadState(
+        io::DecodeCheckpoint(session.checkpoint_text(), session.config_text(), checkpoint_name),
+        checkpoint_name);
   }
-  provenance.status = "running";
-  folder->Write(io::kProvenanceFile, io::ProvenanceJson(provenance));
+  session.Begin(threads);
 
   // 2. the run. A failure from here on marks the provenance "failed" and is re-thrown.
   Progress progress(o.quiet ? ProgressMode::kQuiet : ProgressMode::kAuto,
-                    [&folder](const std::string& line) { folder->AppendLog(line); });
-  const int total = experiment->gp_params().generations;
-  const auto previous_handler = std::signal(SIGINT, OnInterrupt);
+                    [&session](const std::string& line) { session.Log(line); });
+  const int total = experiment.gp_params().generations;
+  const std::string& config_text = session.config_text();
   try {
+    const app::RunSession::InterruptGuard interrupt_guard;
+    const std::string where = session.folder().path();
     if (resuming) {
       progress.Message(fmt::format("resuming {} from generation {} (seed {}, {} thread{}) in {}",
-                                   experiment->name(), evolution.generation(), run.seed, threads,
-                                   threads == 1 ? "" : "s", folder->path()));
+                                   experiment.name(), evolution.generation(), run.seed, threads,
+                                   threads == 1 ? "" : "s", where));
     } else {
-      progress.Message(fmt::format("evolving {} (seed {}, {} thread{}) into {}", experiment->name(),
-                                   run.seed, threads, threads == 1 ? "" : "s", folder->path()));
+      progress.Message(fmt::format("evolving {} (seed {}, {} thread{}) into {}", experiment.name(),
+                                   run.seed, threads, threads == 1 ? "" : "s", where));
     }
     double session_seconds = 0.0;
     int session_generations = 0;
@@ -183,13 +145,11 @@ int RunEvolve(const EvolveOptions& o, const std::vector<std::string>& argv) {
       const gp::GenerationStats& s = evolution.Stats().back();
       session_seconds += s.seconds;
       ++session_generations;
-      folder->WriteStats(evolution.Stats());
-      folder->Write(io::kBestFile,
-                    io::BestFileText(evolution.Best(), *experiment, evolution.generation()),
-                    io::Durability::kRename);
+      session.RecordGeneration(evolution.Stats(), evolution.Best(), evolution.generation());
       if (evolution.generation() % run.checkpoint_every == 0 || evolution.Done()) {
-        folder->Write(io::kCheckpointFile, io::EncodeCheckpoint(evolution.generation(), config_text,
-                                                                evolution.SaveState()));
+        session.WriteCheckpoint(
+            io::kCheckpointFile,
+            io::EncodeCheckpoint(evolution.generation(), config_text, evolution.SaveState()));
         last_checkpoint = evolution.generation();
       }
       ProgressSample p;
@@ -206,56 +166,33 @@ int RunEvolve(const EvolveOptions& o, const std::vector<std::string>& argv) {
       evolution.Initialise();
       after_generation();
     }
-    while (!evolution.Done() && !g_interrupted) {
+    while (!evolution.Done() && !app::RunSession::Interrupted()) {
       evolution.RunGeneration();
       after_generation();
     }
     if (last_checkpoint != evolution.generation()) {
-      folder->Write(io::kCheckpointFile, io::EncodeCheckpoint(evolution.generation(), config_text,
-                                                              evolution.SaveState()));
+      session.WriteCheckpoint(
+          io::kCheckpointFile,
+          io::EncodeCheckpoint(evolution.generation(), config_text, evolution.SaveState()));
     }
-    folder->WriteStats(evolution.Stats());
-    const bool interrupted = g_interrupted != 0;
-    // a finished run delivers the experiment's selection (noisy tasks re-evaluate the final
-    // candidates); an interrupted one the best so far, like the per-generation best.sexpr.
-    const gp::Individual best =
-        interrupted ? evolution.Best() : experiment->SelectBestOfRun(evolution, run.seed);
-    folder->Write(io::kBestFile, io::BestFileText(best, *experiment, evolution.generation()));
-    if (!interrupted) {
-      for (const auto& [name, content] : experiment->BestArtifacts(best, run.seed))
-        folder->Write(name, content);
-    }
-    provenance.status = interrupted ? "interrupted" : "finished";
-    provenance.end_time = io::IsoUtcNow();
-    folder->Write(io::kProvenanceFile, io::ProvenanceJson(provenance));
-    std::signal(SIGINT, previous_handler);
-    const std::string summary = experiment->Summary(best);
-    progress.Finish();
-    if (interrupted) {
-      progress.Message(
-          fmt::format("interrupted after generation {}; continue with: evoball "
-                      "evolve --resume {}",
-                      evolution.generation(), folder->path()));
+    if (app::RunSession::Interrupted()) {
+      // an interrupted run delivers the best so far, like the per-generation best.sexpr.
+      const std::string message =
+          session.Interrupt(evolution.Stats(), evolution.Best(), evolution.generation());
+      progress.Finish();
+      progress.Message(message);
       return 130;
     }
-    const bool solved = best.fitness >= experiment->MaxFitness();
-    progress.Message(fmt::format("finished after generation {}: best fitness {}{}; {}",
-                                 evolution.generation(), best.fitness, solved ? " (maximum)" : "",
-                                 summary));
-    fmt::print("run folder: {}\nbest fitness: {}{}\nbest: {}\n", folder->path(), best.fitness,
-               solved ? " (maximum reached)" : "", summary);
+    // a finished run delivers the experiment's selection (noisy tasks re-evaluate the final
+    // candidates).
+    const std::string lines = session.Finish(
+        evolution.Stats(), experiment.SelectBestOfRun(evolution, run.seed), evolution.generation());
+    progress.Finish();
+    fmt::print("{}", lines);
     return 0;
   } catch (const std::exception& e) {
-    std::signal(SIGINT, previous_handler);
     progress.Finish();
-    provenance.status = "failed";
-    provenance.end_time = io::IsoUtcNow();
-    try {
-      folder->AppendLog(io::IsoUtcNow() + " failed: " + e.what());
-      folder->Write(io::kProvenanceFile, io::ProvenanceJson(provenance));
-    } catch (const std::exception&) {
-      // the original error is the one to report
-    }
+    session.Fail(e.what());
     throw;
   }
 }

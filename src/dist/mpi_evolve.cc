@@ -9,15 +9,13 @@
 #include <memory>
 #include <sstream>
 
-#include "app/experiment_factory.h"
-#include "config/config_reader.h"
+#include "app/run_session.h"
 #include "config/run_config.h"
 #include "core/error.h"
 #include "core/rng.h"
 #include "core/thread_pool.h"
 #include "gp/evolution.h"
 #include "gp/sexpr.h"
-#include "io/best_file.h"
 #include "io/checkpoint.h"
 #include "io/files.h"
 #include "io/run_folder.h"
@@ -159,29 +157,27 @@ std::uint64_t IslandSeed(std::uint64_t run_seed, int rank) {
 int RunMpiEvolve(MpiSession& session, const MpiEvolveOptions& options) {
   const int rank = session.rank(), ranks = session.size();
   const double timeout = options.timeout_s;
-  const bool resume = !options.resume.empty();
 
-  // every rank resolves the same config; bad input fails on every rank alike.
-  std::string config_text;
-  std::string config_name;
-  if (resume) {
-    config_name = options.resume + "/" + io::kConfigFile;
-    const std::string saved = io::ReadFile(config_name);
-    config_text = config::ResolveOver(saved, config_name, options.sets, options.seed);
-    config::RequireSameConfig(saved, config_name, config_text,
-                              "the saved config with --set/--seed");
-  } else {
-    config_name = options.config_path;
-    config_text =
-        config::LoadResolvedConfig(options.config_path, options.sets, options.seed).Dump();
-  }
-  config::ConfigReader root = config::ConfigReader::FromString(config_text, config_name);
-  std::unique_ptr<tasks::Experiment> experiment = app::MakeExperiment(root);
-  const config::RunConfig run = config::ReadRunConfig(root);
-  root.Finish();
+  // every rank resolves the same config; bad input fails on every rank alike. Rank 0 owns the
+  // run (app/run_session.h): with --resume it opens and locks the folder here.
+  app::RunOptions run_options;
+  run_options.config = options.config_path;
+  run_options.sets = options.sets;
+  run_options.seed = options.seed;
+  run_options.out = options.out;
+  run_options.resume = options.resume;
+  run_options.force = options.force;
+  run_options.command_line = options.command_line;
+  run_options.version = options.version;
+  run_options.commit = options.commit;
+  app::RunSession run_session(run_options, /*owner=*/rank == 0);
+  tasks::Experiment* experiment = &run_session.experiment();
+  const config::RunConfig& run = run_session.run();
+  const std::string& config_text = run_session.config_text();
+  const bool resume = run_session.resuming();
   gp::GpParams params = experiment->gp_params();
   if (params.islands.count != 1 && params.islands.count != ranks)
-    throw InputError(config_name, 0, "gp.islands.count",
+    throw InputError(run_session.config_name(), 0, "gp.islands.count",
                      fmt::format("is {} but the job has {} ranks: with --islands mpi each rank is "
                                  "one island (use 1 or {})",
                                  params.islands.count, ranks, ranks));
@@ -189,45 +185,22 @@ int RunMpiEvolve(MpiSession& session, const MpiEvolveOptions& options) {
   const int interval = params.islands.migration_interval;
   const int migrants = params.islands.migrants;
 
-  // rank 0 creates or opens the run folder and tells the others whether to go on.
-  std::unique_ptr<io::RunFolder> folder;
-  io::Provenance provenance;
+  // rank 0 creates or continues the run folder and tells the others whether to go on.
   Manifest manifest;
   std::string status = "ok";
   if (rank == 0) {
     try {
       if (resume) {
-        folder = std::make_unique<io::RunFolder>(io::RunFolder::Open(options.resume));
-        manifest =
-            ParseManifest(folder->Read(io::kCheckpointFile), folder->PathOf(io::kCheckpointFile));
+        const std::string name = run_session.folder().PathOf(io::kCheckpointFile);
+        manifest = ParseManifest(run_session.checkpoint_text(), name);
         if (manifest.ranks != ranks)
-          throw InputError(folder->PathOf(io::kCheckpointFile), 1, "ranks",
+          throw InputError(name, 1, "ranks",
                            fmt::format("the run has {} islands but this job has {} ranks",
                                        manifest.ranks, ranks));
-        provenance = io::ParseProvenance(folder->Read(io::kProvenanceFile),
-                                         folder->PathOf(io::kProvenanceFile));
-        provenance.resumed_at.push_back(io::IsoUtcNow());
-        provenance.resume_command_lines.push_back(options.command_line);
-        provenance.status = "running";
-        provenance.end_time.clear();
-      } else {
-        const std::string out =
-            options.out.empty() ? io::DefaultRunFolder(experiment->name(), run.seed) : options.out;
-        folder = std::make_unique<io::RunFolder>(io::RunFolder::Create(out, options.force));
-        folder->Write(io::kConfigFile, config_text);
-        provenance.version = options.version;
-        provenance.commit = options.commit;
-        provenance.task = experiment->name();
-        provenance.seed = run.seed;
-        provenance.threads = options.threads;
-        provenance.host = io::HostName();
-        provenance.command_line = options.command_line;
-        provenance.start_time = io::IsoUtcNow();
-        provenance.status = "running";
       }
-      folder->Write(io::kProvenanceFile, io::ProvenanceJson(provenance));
-      folder->AppendLog(fmt::format("mpi islands: {} ranks, seed {}, {} threads per rank", ranks,
-                                    run.seed, options.threads));
+      run_session.Begin(options.threads);
+      run_session.Log(fmt::format("mpi islands: {} ranks, seed {}, {} threads per rank", ranks,
+                                  run.seed, options.threads));
     } catch (const InputError& e) {
       status = std::string("error\n") + e.what();
     }
@@ -242,11 +215,11 @@ int RunMpiEvolve(MpiSession& session, const MpiEvolveOptions& options) {
   gp::Evolution evo(params, experiment->primitives(), experiment->MakeFitness(options.threads),
                     &pool, IslandSeed(run.seed, rank));
   evo.SetInternalMigration(false);
-  if (experiment->MaxFitness() < 1e300 && run.stop_at_max_fitness)
-    evo.SetTargetFitness(experiment->MaxFitness());
+  if (const auto target = run_session.TargetFitness()) evo.SetTargetFitness(*target);
 
   std::vector<gp::GenerationStats> merged;
   std::vector<std::vector<gp::GenerationStats>> island_stats(static_cast<std::size_t>(ranks));
+  io::RunFolder* folder = rank == 0 ? &run_session.folder() : nullptr;
   if (resume) {
     // rank 0 reads every island's state and hands it out; stats are cut back to the checkpoint.
     std::string mine;
@@ -277,83 +250,106 @@ int RunMpiEvolve(MpiSession& session, const MpiEvolveOptions& options) {
   }
 
   const gp::PrimitiveSet& ps = *experiment->primitives();
-  auto write_outputs = [&](bool final_write) {
-    // every rank takes part: states and bests are gathered to rank 0, which writes them all.
-    const auto states = session.Gather(evo.SaveState(), kState, timeout);
-    // the final best-of-run is each island's selection (re-evaluated candidates for noisy
-    // tasks, Experiment::SelectBestOfRun); in between, the best of any single evaluation.
+  // what the run delivers: each island's best so far, or (finished) each island's selection
+  // (re-evaluated candidates for noisy tasks, Experiment::SelectBestOfRun); best over islands,
+  // ties to the lowest rank. Every rank takes part; only rank 0 gets the answer.
+  auto gather_best = [&](bool selection) {
     const gp::Individual mine_best =
-        final_write ? experiment->SelectBestOfRun(evo, run.seed) : evo.Best();
+        selection ? experiment->SelectBestOfRun(evo, run.seed) : evo.Best();
     const auto bests = session.Gather(EncodeIndividuals({mine_best}, ps), kBest, timeout);
-    if (rank != 0) return;
-    const int g = merged.back().generation;
-    for (int r = 0; r < ranks; ++r) {
-      folder->Write(IslandFile(r, g), io::EncodeCheckpoint(g, config_text, states[r]));
-      folder->Write(fmt::format("island{}.stats.csv", r), io::FormatStatsCsv(island_stats[r]));
-    }
-    folder->WriteStats(merged);
-    // best over islands; ties go to the lowest rank.
     gp::Individual best;
     bool have = false;
-    for (int r = 0; r < ranks; ++r) {
+    for (std::size_t r = 0; r < bests.size(); ++r) {
       gp::Individual b = DecodeIndividuals(bests[r], ps).at(0);
       if (!have || b.fitness > best.fitness) best = std::move(b), have = true;
     }
-    folder->Write(io::kBestFile, io::BestFileText(best, *experiment, g));
-    folder->Write(io::kCheckpointFile,
-                  fmt::format("{} ranks={} generation={}\n", kManifestMagic, ranks, g));
+    return best;
+  };
+  // a consistent checkpoint: every island's state, the merged stats and the manifest.
+  auto write_checkpoint = [&](const gp::Individual* best) {
+    const auto states = session.Gather(evo.SaveState(), kState, timeout);
+    if (rank != 0) return;
+    const int g = merged.back().generation;
+    for (int r = 0; r < ranks; ++r) {
+      run_session.WriteCheckpoint(IslandFile(r, g),
+                                  io::EncodeCheckpoint(g, config_text, states[r]));
+      folder->Write(fmt::format("island{}.stats.csv", r), io::FormatStatsCsv(island_stats[r]));
+    }
+    if (best) run_session.RecordGeneration(merged, *best, g);
+    run_session.WriteCheckpoint(
+        io::kCheckpointFile, fmt::format("{} ranks={} generation={}\n", kManifestMagic, ranks, g));
     // older island states are no longer referenced by the manifest.
     for (int r = 0; r < ranks; ++r)
       for (int old = g - 1; old >= 0 && old >= g - 2 * run.checkpoint_every - 1; --old)
         io::RemoveFileIfExists(folder->PathOf(IslandFile(r, old)));
-    if (final_write) {
-      for (const auto& [name, content] : experiment->BestArtifacts(best, run.seed))
-        folder->Write(name, content);
-      provenance.status = "finished";
-      provenance.end_time = io::IsoUtcNow();
-      folder->Write(io::kProvenanceFile, io::ProvenanceJson(provenance));
-      folder->AppendLog(
-          fmt::format("finished: best fitness {} ({})", best.fitness, experiment->Summary(best)));
-    }
+  };
+  auto write_generation = [&] {
+    const gp::Individual best = gather_best(false);
+    write_checkpoint(&best);
   };
 
-  // a run is done when every island is done (generation limit, or any island at the target).
-  auto all_done = [&]() {
-    const std::string mine = evo.Done() ? "1" : "0";
+  // a run is done when every island is done (generation limit, or any island at the target), or
+  // interrupted when any rank got Ctrl-C: each rank votes, rank 0 decides for all.
+  const app::RunSession::InterruptGuard interrupt_guard;
+  enum Verdict { kGoOn = 0, kDone = 1, kInterrupted = 2 };
+  auto verdict = [&]() {
+    const std::string mine = app::RunSession::Interrupted() ? "2" : (evo.Done() ? "1" : "0");
     const auto votes = session.Gather(mine, kStatus, timeout);
-    std::string verdict = "0";
+    std::string decided = "0";
     if (rank == 0) {
       const bool at_limit = evo.generation() >= params.generations;
-      const bool any =
-          std::any_of(votes.begin(), votes.end(), [](const std::string& v) { return v == "1"; });
-      verdict = (at_limit || any) ? "1" : "0";
+      const auto has = [&](const char* v) {
+        return std::any_of(votes.begin(), votes.end(),
+                           [v](const std::string& x) { return x == v; });
+      };
+      decided = has("2") ? "2" : ((at_limit || has("1")) ? "1" : "0");
     }
-    return session.Broadcast(verdict, kStatus, timeout) == "1";
+    return static_cast<Verdict>(std::stoi(session.Broadcast(decided, kStatus, timeout)));
   };
 
-  if (!resume) write_outputs(false);
-  while (!all_done()) {
-    evo.RunGeneration();
-    const int g = evo.generation();
-    if (ranks > 1 && migrants > 0 && g > 0 && g % interval == 0) {
-      const std::string received =
-          session.RingExchange(EncodeIndividuals(evo.Emigrants(0), ps), kMigrants, timeout);
-      evo.Immigrate(0, DecodeIndividuals(received, ps));
+  try {
+    if (!resume) write_generation();
+    Verdict v = kGoOn;
+    while ((v = verdict()) == kGoOn) {
+      evo.RunGeneration();
+      const int g = evo.generation();
+      if (ranks > 1 && migrants > 0 && g > 0 && g % interval == 0) {
+        const std::string received =
+            session.RingExchange(EncodeIndividuals(evo.Emigrants(0), ps), kMigrants, timeout);
+        evo.Immigrate(0, DecodeIndividuals(received, ps));
+      }
+      const auto reports = session.Gather(EncodeReport(evo), kGenerationReport, timeout);
+      if (rank == 0) {
+        merged.push_back(MergeReports(reports, &island_stats));
+        const auto& s = merged.back();
+        const std::string line =
+            fmt::format("generation {}/{} best {} mean {} evaluations {} ({:.2f} s)", s.generation,
+                        params.generations, s.best, s.mean, s.evaluations, s.seconds);
+        run_session.Log(line);
+        if (options.progress) options.progress(line);
+      }
+      if (g % run.checkpoint_every == 0) write_generation();
     }
-    const auto reports = session.Gather(EncodeReport(evo), kGenerationReport, timeout);
+    if (v == kInterrupted) {
+      const gp::Individual best = gather_best(false);
+      write_checkpoint(&best);
+      if (rank == 0) {
+        const std::string message = run_session.Interrupt(merged, best, merged.back().generation);
+        if (options.progress) options.progress(message);
+      }
+      return 130;
+    }
+    const gp::Individual best = gather_best(true);
+    write_checkpoint(nullptr);
     if (rank == 0) {
-      merged.push_back(MergeReports(reports, &island_stats));
-      const auto& s = merged.back();
-      const std::string line =
-          fmt::format("generation {}/{} best {} mean {} evaluations {} ({:.2f} s)", s.generation,
-                      params.generations, s.best, s.mean, s.evaluations, s.seconds);
-      folder->AppendLog(line);
-      if (options.progress) options.progress(line);
+      const std::string lines = run_session.Finish(merged, best, merged.back().generation);
+      if (options.result) options.result(lines);
     }
-    if (g % run.checkpoint_every == 0) write_outputs(false);
+    return 0;
+  } catch (const std::exception& e) {
+    if (rank == 0) run_session.Fail(e.what());
+    throw;
   }
-  write_outputs(true);
-  return 0;
 }
 
 }  // namespace evoball::dist

@@ -3,7 +3,8 @@
 /// its own thread pool, migrating the configured number of best individuals along a ring every
 /// gp.islands.migration_interval generations as S-expressions. Results depend only on the seed,
 /// the config and K. Rank 0 writes the run folder (merged stats.csv and best.sexpr, per-island
-/// stats as island<r>.stats.csv, a consistent multi-island checkpoint); files go through io.
+/// stats as island<r>.stats.csv, a consistent multi-island checkpoint) through the same run
+/// session as plain evolve (app/run_session.h).
 
 #include <cstdint>
 #include <functional>
@@ -17,7 +18,7 @@ namespace evoball::dist {
 
 /// What `evolve --islands mpi` was asked to do (the same flags as plain evolve).
 struct MpiEvolveOptions {
-  std::string config_path;                ///< CONFIG.yaml (unused with resume)
+  std::string config_path;                ///< CONFIG.yaml (with resume: must match the run)
   std::vector<std::string> sets;          ///< --set key=value overrides
   std::optional<std::uint64_t> seed;      ///< --seed
   int threads = 1;                        ///< worker threads per rank
@@ -30,10 +31,13 @@ struct MpiEvolveOptions {
   std::string commit;                     ///< git commit, for provenance.json
   /// Receives one progress line per generation on rank 0 (may be empty).
   std::function<void(const std::string&)> progress;
+  /// Receives the finished run's labelled lines ("run folder:", "best fitness:", ...) on rank 0.
+  std::function<void(const std::string&)> result;
 };
 
 /// Runs the island model over the session's ranks; returns the exit status (0 done). Bad input
 /// throws InputError on every rank. A silent peer throws MpiTimeout.
+/// Interrupted by Ctrl-C (SIGINT on any rank): 130, after a checkpoint.
 int RunMpiEvolve(MpiSession& session, const MpiEvolveOptions& options);
 
 /// The seed of island `rank` for a run seed.

@@ -11,6 +11,7 @@
 #include "config/config_reader.h"
 #include "core/error.h"
 #include "io/files.h"
+#include "io/folder_lock.h"
 #include "io/run_folder.h"
 
 extern char** environ;
@@ -137,6 +138,8 @@ std::vector<SweepOutcome> RunSweep(const SweepPlan& plan, const std::string& evo
     }
   }
   io::EnsureDirectory(plan.out);
+  // one scheduler per sweep folder: a second sweep into it is refused, naming this pid.
+  const io::FolderLock lock = io::FolderLock::Acquire(plan.out, "--out");
   if (!distributed) {
     for (int i = 0; i < n; ++i) {
       outcomes[i] = RunJob(plan, i, evolve_binary);

@@ -167,34 +167,44 @@ std::string DefaultRunFolder(const std::string& task, std::uint64_t seed) {
 }
 
 RunFolder RunFolder::Create(const std::string& path, bool force) {
-  switch (InspectPath(path)) {
+  const PathState state = InspectPath(path);
+  switch (state) {
     case PathState::kNotADirectory:
       throw InputError(path, 0, "--out", "exists and is not a directory");
     case PathState::kNonEmptyDirectory:
-      if (!force)
+      if (!force) {
+        // a folder killed before its first checkpoint cannot be resumed: do not suggest it.
+        const bool resumable =
+            FileExists(path + "/" + kCheckpointFile) && FileExists(path + "/" + kConfigFile);
         throw InputError(path, 0, "--out",
-                         "run folder exists and is not empty (use --force to overwrite it, or "
-                         "--resume to continue it)");
-      for (const char* name :
-           {kConfigFile, kProvenanceFile, kStatsFile, kBestFile, kCheckpointFile, kLogFile})
-        RemoveFileIfExists(path + "/" + name);
+                         resumable ? "run folder exists and is not empty (use --force to "
+                                     "overwrite it, or --resume to continue it)"
+                                   : "folder exists and is not empty, and holds no checkpoint to "
+                                     "resume (use --force to overwrite it, or another --out)");
+      }
       break;
     case PathState::kAbsent:
     case PathState::kEmptyDirectory:
       break;
   }
   EnsureDirectory(path);
-  return RunFolder(path);
+  FolderLock lock = FolderLock::Acquire(path, "--out");
+  if (state == PathState::kNonEmptyDirectory)
+    for (const char* name :
+         {kConfigFile, kProvenanceFile, kStatsFile, kBestFile, kCheckpointFile, kLogFile})
+      RemoveFileIfExists(path + "/" + name);
+  return RunFolder(path, std::move(lock));
 }
 
 RunFolder RunFolder::Open(const std::string& path) {
   if (InspectPath(path) != PathState::kNonEmptyDirectory)
     throw InputError(path, 0, "--resume", "is not a run folder (missing or empty)");
-  RunFolder folder(path);
   for (const char* name : {kConfigFile, kCheckpointFile})
-    if (!folder.Has(name))
-      throw InputError(folder.PathOf(name), 0, "--resume",
-                       "missing: the folder is not a resumable run folder");
+    if (!FileExists(path + "/" + name))
+      throw InputError(path + "/" + name, 0, "--resume",
+                       "missing: the folder is not a resumable run folder (killed before its "
+                       "first checkpoint? start it again with --force)");
+  RunFolder folder(path, FolderLock::Acquire(path, "--resume"));
   if (folder.Has(kLogFile)) folder.log_ = folder.Read(kLogFile);
   return folder;
 }

@@ -5,12 +5,14 @@
 /// documented in docs/run-folder.md.
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "gp/evolution.h"
 #include "io/files.h"
+#include "io/folder_lock.h"
 
 namespace evoball::io {
 
@@ -68,13 +70,16 @@ std::string HostName();
 std::string DefaultRunFolder(const std::string& task, std::uint64_t seed);
 
 /// A run folder on disk. All writes are atomic; the log is kept in memory and the file rewritten.
+/// The folder is locked (io/folder_lock.h) for as long as the RunFolder or a copy of it lives.
 class RunFolder {
  public:
-  /// Creates path (and parents). An existing non-empty directory is refused (InputError naming
-  /// the path, key "--out") unless force; with force the files listed above are removed first.
+  /// Creates path (and parents) and locks it. An existing non-empty directory is refused
+  /// (InputError naming the path, key "--out") unless force; with force the files listed above
+  /// are removed first, once the lock is held. A folder another process holds is refused
+  /// (InputError naming its pid) and left untouched.
   static RunFolder Create(const std::string& path, bool force);
-  /// Opens an existing run folder for --resume; it must hold config.yaml and checkpoint.state.
-  /// The existing log is kept and continued.
+  /// Opens and locks an existing run folder for --resume; it must hold config.yaml and
+  /// checkpoint.state. The existing log is kept and continued.
   static RunFolder Open(const std::string& path);
 
   /// The folder path as given.
@@ -95,10 +100,12 @@ class RunFolder {
   void WriteStats(const std::vector<GenerationStats>& rows) const;
 
  private:
-  explicit RunFolder(std::string path) : path_(std::move(path)) {}
+  RunFolder(std::string path, FolderLock lock)
+      : path_(std::move(path)), lock_(std::make_shared<FolderLock>(std::move(lock))) {}
 
   std::string path_;
   std::string log_;
+  std::shared_ptr<const FolderLock> lock_;
 };
 
 }  // namespace evoball::io

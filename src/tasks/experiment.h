@@ -32,8 +32,13 @@ class Experiment {
   virtual gp::FitnessFn MakeFitness(int num_workers) = 0;
   /// The best possible fitness (a run may stop when reached); +infinity when unbounded.
   virtual double MaxFitness() const = 0;
-  /// A one-line human summary of an individual (e.g. "64/64 hits, 37 nodes").
-  virtual std::string Summary(const gp::Individual& individual) = 0;
+  /// A one-line human summary of an individual (e.g. "64/64 hits, 37 nodes"); noisy tasks judge
+  /// it over the trials derived from trial_seed (generation 0, individual 0), deterministic ones
+  /// ignore the seed. The run session calls it once, at the end, with a held-out seed.
+  virtual std::string Summary(const gp::Individual& individual, std::uint64_t trial_seed) = 0;
+  /// What SelectBestOfRun does, for labels (e.g. "re-evaluated: best of 10 candidates on 80
+  /// trials each"). Default: the evolution's best, as is.
+  virtual std::string SelectionLabel() const { return "the evolution's best, not re-evaluated"; }
   /// The best-of-run to deliver once the run is over. Default: evolution.Best() (the highest
   /// fitness of any single evaluation). Noisy tasks may re-evaluate final candidates instead
   /// (RobotExperiment with `trials.select_candidates`); seed is the run seed.
@@ -42,7 +47,8 @@ class Experiment {
     return evolution.Best();
   }
   /// Extra files for the run folder about the best individual: (file name, content) pairs,
-  /// written by io. Default: none.
+  /// written by the run session; noisy tasks record trials derived from seed (the held-out seed
+  /// Summary gets, so that both agree). Default: none.
   virtual std::vector<std::pair<std::string, std::string>> BestArtifacts(
       const gp::Individual& individual, std::uint64_t seed) {
     (void)individual;

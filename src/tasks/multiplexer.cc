@@ -47,7 +47,7 @@ gp::FitnessFn MultiplexerExperiment::MakeFitness(int) {
   };
 }
 
-std::string MultiplexerExperiment::Summary(const gp::Individual& individual) {
+std::string MultiplexerExperiment::Summary(const gp::Individual& individual, std::uint64_t) {
   return std::to_string(Hits(individual)) + "/64 hits, " + std::to_string(individual.Size()) +
          " nodes, depth " + std::to_string(individual.Depth());
 }

@@ -28,7 +28,7 @@ class MultiplexerExperiment : public Experiment {
   /// 64.
   double MaxFitness() const override { return 64.0; }
   /// "H/64 hits, N nodes, depth D".
-  std::string Summary(const gp::Individual& individual) override;
+  std::string Summary(const gp::Individual& individual, std::uint64_t trial_seed) override;
   /// truth_table.txt: the 64 cases with the individual's output.
   std::vector<std::pair<std::string, std::string>> BestArtifacts(const gp::Individual& individual,
                                                                  std::uint64_t seed) override;

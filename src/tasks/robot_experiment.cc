@@ -175,19 +175,27 @@ std::string DescribeVerdicts(Task task, const Verdicts& v, int steps) {
                      TaskName(task), n, v.trials, what, v.robot_hit_wall, v.mean_fitness, steps);
 }
 
-std::string RobotExperiment::Summary(const gp::Individual& individual) {
+std::string RobotExperiment::Summary(const gp::Individual& individual, std::uint64_t trial_seed) {
   std::vector<TrialOutcome> outcomes;
-  EvaluateRecorded(individual, 0, nullptr, &outcomes);
+  EvaluateRecorded(individual, trial_seed, nullptr, &outcomes);
   const Verdicts v = Judge(config_.kind.task, outcomes);
   return DescribeVerdicts(config_.kind.task, v, config_.task.fitness.steps) +
-         fmt::format(" (seed 0), {} nodes", individual.Size());
+         fmt::format(", {} nodes", individual.Size());
+}
+
+std::string RobotExperiment::SelectionLabel() const {
+  const TrialSpec& t = config_.task.trials;
+  if (t.select_candidates <= 0) return Experiment::SelectionLabel();
+  return fmt::format("re-evaluated: best of up to {} candidates on {} trials each",
+                     t.select_candidates,
+                     static_cast<int>(t.starts.size()) * std::max(1, t.select_repeats));
 }
 
 std::vector<std::pair<std::string, std::string>> RobotExperiment::BestArtifacts(
     const gp::Individual& individual, std::uint64_t seed) {
   std::vector<std::pair<std::string, std::string>> files;
   const std::string provenance = fmt::format(
-      "best of run of task {} (backend {}, run seed {}){}", config_.kind.name, config_.backend,
+      "best of run of task {} (backend {}, trials seed {}){}", config_.kind.name, config_.backend,
       seed, config_.kind.hierarchical ? "; an arbitrator over the config's children" : "");
   files.emplace_back("best_primitive.txt",
                      FormatPrimitive(individual, config_.kind.module, *language_, provenance));

@@ -69,7 +69,9 @@ class RobotExperiment final : public Experiment {
   /// T: every fitness function of chapter 8 lies in [0, T].
   double MaxFitness() const override { return config_.task.fitness.steps; }
   /// "homing: 24/24 trials reached the ball, mean 171.3 of 200".
-  std::string Summary(const gp::Individual& individual) override;
+  std::string Summary(const gp::Individual& individual, std::uint64_t trial_seed) override;
+  /// "re-evaluated: best of N candidates on M trials each", or the default label.
+  std::string SelectionLabel() const override;
   /// With trials.select_candidates = n > 0: the run's best and the fittest distinct members of
   /// the final population, n in all, each re-evaluated on every start x trials.select_repeats
   /// (seeds TrialSeed(seed, kSelectionGeneration, candidate, trial)); the highest combined

@@ -91,7 +91,7 @@ gp::FitnessFn ToyImageExperiment::MakeFitness(int num_workers) {
   };
 }
 
-std::string ToyImageExperiment::Summary(const gp::Individual& individual) {
+std::string ToyImageExperiment::Summary(const gp::Individual& individual, std::uint64_t) {
   gp::ClassifierWorkspace ws;
   std::vector<float> out;
   char buf[160];

@@ -49,7 +49,7 @@ class ToyImageExperiment : public Experiment {
   /// 1.
   double MaxFitness() const override { return 1.0; }
   /// "train 0.97, validation 0.95, N nodes".
-  std::string Summary(const gp::Individual& individual) override;
+  std::string Summary(const gp::Individual& individual, std::uint64_t trial_seed) override;
 
   /// Proportion of the set classified correctly.
   static double Accuracy(const gp::Tree& tree, const ToyImageSet& set,

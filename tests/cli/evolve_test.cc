@@ -2,14 +2,17 @@
 // SIGKILL + --resume, refusal to overwrite, and bad input (exit status 2, nothing written).
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <thread>
 
 #include "cli_runner.h"
+#include "io/folder_lock.h"
 
 namespace evoball::cli {
 namespace {
@@ -235,6 +238,57 @@ TEST_F(EvolveTest, ResumeRefusesAnotherConfigAndACorruptCheckpoint) {
       RunEvoball({"evolve", "--resume", dir_ / "nothing-here"}, captures_.path());
   EXPECT_EQ(not_a_run.exit_code, 2);
   EXPECT_NE(not_a_run.err.find("--resume"), std::string::npos) << not_a_run.err;
+}
+
+// a second writer of a held run folder (--force into it, --resume of it) is refused with the
+// holder's pid, exit 2, and changes nothing.
+TEST_F(EvolveTest, SecondWriterOfAHeldFolderIsRefused) {
+  const std::string out = dir_ / "held";
+  ASSERT_EQ(
+      RunEvoball(Args({"evolve", kConfig, "--seed", "3", "--out", out}, Small(1)), captures_.path())
+          .exit_code,
+      0);
+  const std::string config = Slurp(out + "/config.yaml"), best = Slurp(out + "/best.sexpr");
+  const io::FolderLock holder = io::FolderLock::Acquire(out, "test");
+  const std::string pid = "pid " + std::to_string(::getpid());
+  const RunResult force =
+      RunEvoball(Args({"evolve", kConfig, "--seed", "4", "--out", out, "--force"}, Small(1)),
+                 captures_.path());
+  EXPECT_EQ(force.exit_code, 2) << force.err;
+  EXPECT_NE(force.err.find(pid), std::string::npos) << force.err;
+  EXPECT_NE(force.err.find(out), std::string::npos) << force.err;
+  const RunResult resume = RunEvoball({"evolve", "--resume", out, "--quiet"}, captures_.path());
+  EXPECT_EQ(resume.exit_code, 2) << resume.err;
+  EXPECT_NE(resume.err.find(pid), std::string::npos) << resume.err;
+  EXPECT_EQ(Slurp(out + "/config.yaml"), config);
+  EXPECT_EQ(Slurp(out + "/best.sexpr"), best);
+}
+
+// a folder killed before its first checkpoint: the refusal does not recommend --resume.
+TEST_F(EvolveTest, FolderWithoutCheckpointIsNotOfferedForResume) {
+  const std::string out = dir_ / "early";
+  fs::create_directories(out);
+  { std::ofstream(out + "/config.yaml") << Slurp(kConfig); }
+  const RunResult again =
+      RunEvoball(Args({"evolve", kConfig, "--out", out}, Small(1)), captures_.path());
+  EXPECT_EQ(again.exit_code, 2) << again.err;
+  EXPECT_EQ(again.err.find("--resume"), std::string::npos) << again.err;
+  EXPECT_NE(again.err.find("--force"), std::string::npos) << again.err;
+}
+
+// stdout's labelled figures, and best.sexpr with the same ones.
+TEST_F(EvolveTest, FinishedRunPrintsLabelledFigures) {
+  const std::string out = dir_ / "labelled";
+  const RunResult r = RunEvoball(Args({"evolve", kConfig, "--seed", "3", "--out", out}, Small(2)),
+                                 captures_.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* label : {"run folder: ", "evolution best: ", "best fitness: ", "held out: "})
+    EXPECT_NE(("\n" + r.out).find(std::string("\n") + label), std::string::npos) << label << " in\n"
+                                                                                 << r.out;
+  const std::string best = Slurp(out + "/best.sexpr");
+  const std::string held = r.out.substr(r.out.find("held out: "));
+  EXPECT_NE(best.find("; " + held.substr(0, held.find('\n'))), std::string::npos) << best << "\n"
+                                                                                  << r.out;
 }
 
 // a robot task with trials.select_candidates delivers the re-evaluated selection as best.sexpr:

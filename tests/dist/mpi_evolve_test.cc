@@ -118,6 +118,14 @@ class MpiTest : public ::testing::Test {
   fs::path dir_;
 };
 
+// runs args (no spaces in them) through the shell; stdout and stderr into out and err.
+int RunCaptured(const std::vector<std::string>& args, const fs::path& out, const fs::path& err) {
+  std::string cmd;
+  for (const auto& a : args) cmd += a + " ";
+  const int status = std::system((cmd + ">" + out.string() + " 2>" + err.string()).c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+}
+
 void ExpectSameRun(const fs::path& a, const fs::path& b, int ranks) {
   EXPECT_EQ(Slurp(a / "best.sexpr"), Slurp(b / "best.sexpr"));
   EXPECT_FALSE(Slurp(a / "best.sexpr").empty());
@@ -196,6 +204,29 @@ TEST_F(MpiTest, SweepRunsEveryJobOnceAndSkipsFinishedOnes) {
   int skipped = 0;
   while (std::getline(rows, row)) skipped += row.find(",skipped,") != std::string::npos;
   EXPECT_EQ(skipped, 3) << again;
+}
+
+// the labelled lines of a finished run are those of plain evolve; a job of one rank says so.
+TEST_F(MpiTest, PrintsTheLabelledLinesOfPlainEvolve) {
+  const fs::path out = dir_ / "labelled";
+  ASSERT_EQ(RunCaptured(
+                Mpirun(2, Evolve(out, {"--set", "gp.generations=2", "--set", "gp.population=40"})),
+                dir_ / "stdout", dir_ / "stderr"),
+            0)
+      << Slurp(dir_ / "stderr");
+  const std::string printed = "\n" + Slurp(dir_ / "stdout");
+  for (const char* label : {"run folder: ", "evolution best: ", "best fitness: ", "held out: "})
+    EXPECT_NE(printed.find(std::string("\n") + label), std::string::npos) << label << printed;
+  EXPECT_NE(Slurp(out / "best.sexpr").find("\n; held out: "), std::string::npos);
+  EXPECT_EQ(Slurp(dir_ / "stderr").find("single MPI rank"), std::string::npos);
+  ASSERT_EQ(RunCaptured(Mpirun(1, Evolve(dir_ / "one", {"--set", "gp.generations=1", "--set",
+                                                        "gp.population=40"})),
+                        dir_ / "stdout1", dir_ / "stderr1"),
+            0)
+      << Slurp(dir_ / "stderr1");
+  EXPECT_NE(Slurp(dir_ / "stderr1").find("warning: --islands mpi with a single MPI rank"),
+            std::string::npos)
+      << Slurp(dir_ / "stderr1");
 }
 
 }  // namespace

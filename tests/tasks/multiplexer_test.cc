@@ -41,7 +41,7 @@ TEST(MultiplexerTest, HandWrittenSolutionScores64) {
       "                                     (AND (NOT (GE a0 0.5)) (GE d0 0.5))))))";
   const gp::Individual ind = gp::ParseSexpr(text, *exp.primitives(), "mux");
   EXPECT_EQ(MultiplexerExperiment::Hits(ind), 64);
-  EXPECT_EQ(exp.Summary(ind).substr(0, 11), "64/64 hits,");
+  EXPECT_EQ(exp.Summary(ind, 0).substr(0, 11), "64/64 hits,");
   const auto files = exp.BestArtifacts(ind, 1);
   ASSERT_EQ(files.size(), 1u);
   EXPECT_EQ(files[0].first, "truth_table.txt");

@@ -57,7 +57,7 @@ TEST(RobotExperimentTest, HandWrittenHomerScoresAndFitnessIsThreadIndependent) {
   std::vector<TrialOutcome> outcomes;
   exp.EvaluateRecorded(homer, 5, &records, &outcomes);
   EXPECT_TRUE(Judge(Task::kHoming, outcomes).all_succeeded);
-  EXPECT_NE(exp.Summary(homer).find("6/6 trials reached the ball"), std::string::npos);
+  EXPECT_NE(exp.Summary(homer, 0).find("6/6 trials reached the ball"), std::string::npos);
 }
 
 TEST(RobotExperimentTest, EvolvesOnFakeBackendReproduciblyAcrossThreads) {

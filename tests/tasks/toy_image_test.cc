@@ -44,7 +44,7 @@ TEST(ToyImageTest, IndexTerminalSolutionAndFitness) {
   const double f = fitness(ind, ctx);
   EXPECT_GT(f, 0.9);
   EXPECT_LE(f, 1.0);
-  EXPECT_NE(exp.Summary(ind).find("validation"), std::string::npos);
+  EXPECT_NE(exp.Summary(ind, 0).find("validation"), std::string::npos);
   const gp::Individual flipped = gp::ParseSexpr("(ROOT (- IMAX 15.5))", *exp.primitives(), "toy");
   EXPECT_NEAR(fitness(flipped, ctx), 1.0 - f, 1e-12);
 }
@@ -61,7 +61,7 @@ TEST(ToyImageTest, EvolutionImprovesOnChance) {
   gp::Evolution evo(exp.gp_params(), exp.primitives(), exp.MakeFitness(1), nullptr, 3);
   evo.Initialise();
   while (!evo.Done()) evo.RunGeneration();
-  EXPECT_GT(evo.Best().fitness, 0.8) << exp.Summary(evo.Best());
+  EXPECT_GT(evo.Best().fitness, 0.8) << exp.Summary(evo.Best(), 0);
   EXPECT_GT(evo.Best().fitness, evo.Stats()[0].median);
 }
 
