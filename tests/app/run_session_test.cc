@@ -64,7 +64,7 @@ TEST(RunSessionTest, BadInputFailsBeforeAnythingIsWritten) {
 
 TEST(RunSessionTest, PerGenerationBestCarriesGenerationAndFitnessOnly) {
   io::TestDir dir;
-  RunSession session(NewRun(kMultiplexer, dir / "run", {"gp.population=20"}), true);
+  RunSession session(NewRun(kMultiplexer, dir / "run", {"gp.population=100"}), true);
   session.Begin(1);
   gp::Individual best =
       gp::ParseSexpr("(ROOT (GE d0 0.5))", *session.experiment().primitives(), "test");
@@ -81,7 +81,7 @@ TEST(RunSessionTest, PerGenerationBestCarriesGenerationAndFitnessOnly) {
 
 TEST(RunSessionTest, FinishedRunWritesLabelledFigures) {
   io::TestDir dir;
-  RunSession session(NewRun(kMultiplexer, dir / "run", {"gp.population=50", "gp.generations=2"}),
+  RunSession session(NewRun(kMultiplexer, dir / "run", {"gp.population=100", "gp.generations=2"}),
                      true);
   ThreadPool pool(1);
   gp::Evolution evolution(session.experiment().gp_params(), session.experiment().primitives(),

@@ -53,13 +53,14 @@ class TempDir {
   std::string path_;
 };
 
-/// Every file under dir (relative name -> bytes), to prove that nothing changed.
+/// Every file under dir but the lock file (relative name -> bytes), to prove that nothing changed.
 inline std::map<std::string, std::string> Snapshot(const std::string& dir) {
   std::map<std::string, std::string> out;
   std::error_code ec;
   if (!std::filesystem::exists(dir, ec)) return out;
+  // .lock holds the pid of the last process that held the folder, not run data
   for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
-    if (e.is_regular_file())
+    if (e.is_regular_file() && e.path().filename() != ".lock")
       out[std::filesystem::relative(e.path(), dir).string()] = Slurp(e.path().string());
   return out;
 }

@@ -313,7 +313,7 @@ TEST(EvolveSelectionTest, FinishedRunDeliversTheReevaluatedSelection) {
       captures.path());
   ASSERT_EQ(select.exit_code, 0) << select.err;
   const std::string best = Slurp(out + "/best.sexpr");
-  const std::string tree = best.substr(best.find('\n') + 1);
+  const std::string tree = best.substr(best.find("(ROOT"));
   const std::string selected = Slurp(std::string(dir / "selected") + "/selected_primitive.txt");
   // the re-evaluated fitness (8 starts x 2 repeats), not the one noisy evaluation of stats.csv
   const std::size_t at = selected.find("\nfitness ");

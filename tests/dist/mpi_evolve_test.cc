@@ -210,7 +210,7 @@ TEST_F(MpiTest, SweepRunsEveryJobOnceAndSkipsFinishedOnes) {
 TEST_F(MpiTest, PrintsTheLabelledLinesOfPlainEvolve) {
   const fs::path out = dir_ / "labelled";
   ASSERT_EQ(RunCaptured(
-                Mpirun(2, Evolve(out, {"--set", "gp.generations=2", "--set", "gp.population=40"})),
+                Mpirun(2, Evolve(out, {"--set", "gp.generations=2", "--set", "gp.population=100"})),
                 dir_ / "stdout", dir_ / "stderr"),
             0)
       << Slurp(dir_ / "stderr");
@@ -220,7 +220,7 @@ TEST_F(MpiTest, PrintsTheLabelledLinesOfPlainEvolve) {
   EXPECT_NE(Slurp(out / "best.sexpr").find("\n; held out: "), std::string::npos);
   EXPECT_EQ(Slurp(dir_ / "stderr").find("single MPI rank"), std::string::npos);
   ASSERT_EQ(RunCaptured(Mpirun(1, Evolve(dir_ / "one", {"--set", "gp.generations=1", "--set",
-                                                        "gp.population=40"})),
+                                                        "gp.population=100"})),
                         dir_ / "stdout1", dir_ / "stderr1"),
             0)
       << Slurp(dir_ / "stderr1");

@@ -167,7 +167,8 @@ TEST(RunFolderTest, WritesStatsAndContinuesTheLogOnOpen) {
   EXPECT_EQ(reopened.Read(kLogFile), "first\nsecond\nthird\n");
   int entries = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(run)) ++entries;
-  EXPECT_EQ(entries, 4) << "config, checkpoint, stats, log; no temporaries";
+  EXPECT_EQ(entries, 5) << "config, checkpoint, stats, log, .lock; no temporaries";
+  EXPECT_TRUE(FileExists(run + "/" + kLockFile));
 }
 
 TEST(RunFolderTest, OpenRejectsFoldersThatCannotBeResumed) {
