@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "core/thread_pool.h"
 #include "io/files.h"
+#include "io/folder_lock.h"
 #include "io/run_folder.h"
 
 extern char** environ;
@@ -139,6 +140,8 @@ std::vector<SweepOutcome> RunSweep(const SweepPlan& plan, const std::string& evo
     }
   }
   io::EnsureDirectory(plan.out);
+  // one scheduler per sweep folder: a second sweep into it is refused, naming this pid.
+  const io::FolderLock lock = io::FolderLock::Acquire(plan.out, "--out");
   if (!distributed) {
     for (int i = 0; i < n; ++i) {
       outcomes[i] = RunJob(plan, i, evolve_binary);
