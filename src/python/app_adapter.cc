@@ -4,7 +4,6 @@
 #include <utility>
 
 #include "app/backend_setup.h"
-#include "io/primitive_file.h"
 #include "app/experiment_factory.h"
 #include "config/config_reader.h"
 #include "config/gp_config.h"
@@ -17,6 +16,7 @@
 #include "io/best_file.h"
 #include "io/checkpoint.h"
 #include "io/files.h"
+#include "io/primitive_file.h"
 #include "io/run_folder.h"
 
 #ifndef EVOBALL_VERSION
@@ -164,10 +164,10 @@ RunFolderWriter::~RunFolderWriter() = default;
 void RunFolderWriter::AfterGeneration(const gp::Evolution& evolution) {
   io::RunFolder& folder = *impl_->folder;
   folder.WriteStats(evolution.Stats());
-  folder.Write(
-      io::kBestFile,
-      io::BestFileText(evolution.Best(), *impl_->setup->experiment, evolution.generation()),
-      io::Durability::kRename);
+  folder.Write(io::kBestFile,
+               io::BestFileText(evolution.Best(), *impl_->setup->experiment->primitives(),
+                                evolution.generation()),
+               io::Durability::kRename);
   if (evolution.generation() % impl_->setup->checkpoint_every == 0 || evolution.Done())
     impl_->Checkpoint(evolution);
 }
@@ -179,7 +179,8 @@ gp::Individual RunFolderWriter::Finish(const gp::Evolution& evolution, bool inte
   folder.WriteStats(evolution.Stats());
   const gp::Individual best =
       interrupted ? evolution.Best() : experiment.SelectBestOfRun(evolution, impl_->seed);
-  folder.Write(io::kBestFile, io::BestFileText(best, experiment, evolution.generation()));
+  folder.Write(io::kBestFile,
+               io::BestFileText(best, *experiment.primitives(), evolution.generation()));
   if (!interrupted)
     for (const auto& [name, content] : experiment.BestArtifacts(best, impl_->seed))
       folder.Write(name, content);

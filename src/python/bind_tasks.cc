@@ -196,7 +196,7 @@ py::object BestObject(const PyExperiment& e, const gp::Individual& best) {
 
 py::dict Evolve(PyExperiment& e, std::optional<std::uint64_t> seed_arg, int threads,
                 const std::string& out, bool force, const py::object& progress) {
-  if (threads < 1 || threads > 1024) throw InputError("", 0, "threads", "must be in [1, 1024]");
+  CheckThreadCount(threads, "threads");
   tasks::Experiment& experiment = *e.setup.experiment;
   const std::uint64_t seed = seed_arg ? *seed_arg : e.setup.seed;
   ThreadPool pool(threads);
@@ -254,7 +254,7 @@ py::dict Evolve(PyExperiment& e, std::optional<std::uint64_t> seed_arg, int thre
     d["interrupted"] = interrupted;
     d["out"] = writer.path();
     d["stats"] = StatsDict(evolution.Stats());
-    d["summary"] = experiment.Summary(best);
+    d["summary"] = experiment.Summary(best, seed);
     return d;
   } catch (const py::error_already_set& err) {
     writer.Fail(err.what());
@@ -336,11 +336,12 @@ void BindTasks(py::module_& m) {
           "The evolved GP language (gp.Language).")
       .def(
           "summary",
-          [](PyExperiment& e, const PyController& c) {
+          [](PyExperiment& e, const PyController& c, std::uint64_t trial_seed) {
             py::gil_scoped_release release;
-            return e.setup.experiment->Summary(*c.individual);
+            return e.setup.experiment->Summary(*c.individual, trial_seed);
           },
-          py::arg("controller"), "A one-line summary of a controller's performance.");
+          py::arg("controller"), py::arg("seed"),
+          "A one-line summary of a controller's performance on the trials of seed `seed`.");
 }
 
 }  // namespace evoball::python
