@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/thread_pool.h"
 #include "python/bindings.h"
 #include "python/episode.h"
 #include "tasks/module.h"
@@ -92,7 +93,7 @@ struct PyVectorBackend {
   PyVectorBackend(const Config& config, int n, const std::string& backend, int threads)
       : setup(ReadRobotSetup(config.source, backend)) {
     if (n < 1 || n > 1000000) throw InputError("", 0, "n", "must be in [1, 1000000]");
-    if (threads < 1 || threads > 1024) throw InputError("", 0, "threads", "must be in [1, 1024]");
+    CheckThreadCount(threads, "threads");
     episodes = std::make_shared<VectorEpisodes>(setup.factory, setup.config.world,
                                                 setup.config.task.fitness,
                                                 setup.config.task.trials.starts, n, threads);
