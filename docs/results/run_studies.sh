@@ -1,7 +1,7 @@
 #!/bin/bash
 # Re-runs every study in docs/results from the repository's own inputs (controllers copied into
 # each folder, the pinned sensors of docs/results/sensors/, the shipped configs). Run from the
-# repository root: EVOBALL=build/release/src/cli/evoball docs/results/run_studies.sh [STUDY...]
+# repository root: EVOBALL=build/ci/src/cli/evoball docs/results/run_studies.sh [STUDY...]
 # Each `evoball transfer` writes runs/results/<study>[-<part>] (with trajectories); its
 # summary.md, trials.csv and controllers.csv are copied into docs/results/<study>[/<part>].
 set -euo pipefail
