@@ -250,7 +250,11 @@ EVOBALL_REGISTER_COMMAND(10, [](CLI::App& app, int* exit_status) {
       ->check(CLI::PositiveNumber);
   resume->excludes(out);
   resume->excludes(force);
-  sub->final_callback([options, seed, exit_status] {
+  sub->final_callback([options, seed, out, exit_status] {
+    if (out->count() > 0 && options->out.empty())
+      throw InputError("", 0, "--out",
+                       "is empty: name a folder, or leave --out out for the default "
+                       "runs/<task>-<time>-s<seed>");
     options->seed_given = seed->count() > 0;
     std::vector<std::string> line = {"evoball", "evolve"};
     if (!options->config.empty()) line.push_back(options->config);

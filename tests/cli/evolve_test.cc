@@ -202,6 +202,7 @@ TEST_F(EvolveTest, BadInputExitsTwoNamingFileLineAndKeyAndWritesNothing) {
       {{"evolve", kConfig, "--out", out, "--bogus"}, {"--bogus"}},
       {{"evolve", kConfig, "--seed", "-4", "--out", out}, {"--seed"}},
       {{"evolve", "--out", out}, {"CONFIG"}},
+      {{"evolve", kConfig, "--out", ""}, {"--out", "is empty"}},
   };
   for (const auto& c : cases) {
     const RunResult r = RunEvoball(c.args, captures_.path());
