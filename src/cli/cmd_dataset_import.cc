@@ -12,12 +12,12 @@
 
 #include "cli/build_info.h"
 #include "cli/command.h"
-#include "core/error.h"
 #include "config/config_reader.h"
-#include "report/dataset_card.h"
+#include "core/error.h"
 #include "io/dataset_import.h"
 #include "io/dataset_io.h"
 #include "io/files.h"
+#include "report/dataset_card.h"
 #include "vision/dataset_import.h"
 
 namespace evoball::cli {

@@ -4,9 +4,9 @@
 
 #include <fstream>
 
-#include "core/error.h"
 #include "config/bullet_config.h"
 #include "config/config_reader.h"
+#include "core/error.h"
 #include "support/test_dir.h"
 
 namespace evoball::io {
@@ -99,7 +99,8 @@ TEST(MotionLogs, BallFitYamlIsABulletSectionTheBackendReads) {
   // Without bounces or sliding starts those keys keep the backend's defaults.
   fit.restitution = {};
   fit.floor_friction = {};
-  config::ConfigReader root2 = config::ConfigReader::FromString(FormatBallFitYaml(fit, 0.6, "p", "r"), "b.yaml");
+  config::ConfigReader root2 =
+      config::ConfigReader::FromString(FormatBallFitYaml(fit, 0.6, "p", "r"), "b.yaml");
   config::ConfigReader section2 = root2.Child("bullet", true);
   EXPECT_DOUBLE_EQ(config::ReadBulletParams(section2).ball_wall_restitution,
                    sim::BulletParams{}.ball_wall_restitution);
