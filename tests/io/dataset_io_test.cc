@@ -10,38 +10,14 @@
 #include "core/hash.h"
 #include "core/rng.h"
 #include "io/files.h"
+#include "support/small_dataset.h"
 #include "support/test_dir.h"
 
 namespace evoball::io {
 namespace {
 
-class NoiseRenderer : public vision::FrameRenderer {
- public:
-  void Render(const vision::Scene& scene, std::uint64_t seed,
-              std::span<const vision::FrameOut> outs) override {
-    for (const vision::FrameOut& o : outs) {
-      Rng rng(seed + static_cast<std::uint64_t>(o.pixels));
-      for (auto& b : o.bytes)
-        b = static_cast<std::uint8_t>(scene.light_level * 80 + rng.UniformInt(std::uint64_t{60}));
-    }
-  }
-};
-
-vision::DatasetConfig SmallConfig() {
-  vision::DatasetConfig c;
-  c.seed = 5;
-  c.counts.per_category = {60, 60, 40, 40};
-  c.splits.train = 20;
-  c.splits.validation = 20;
-  return c;
-}
-
-vision::Dataset SmallDataset() {
-  const vision::DatasetConfig c = SmallConfig();
-  return vision::RenderDataset(
-      c, vision::MakePlan(c, world::WorldParams()),
-      [] { return std::make_unique<NoiseRenderer>(); }, 2);
-}
+using test::SmallDataset;
+using test::SmallDatasetConfig;
 
 std::string Slurp(const std::string& path) { return ReadFile(path); }
 
@@ -88,7 +64,7 @@ TEST(DatasetIo, TwoBuildsAreByteIdenticalAndPinned) {
   }
   // Golden hash of the labelled plan (sampling + geometry labels + splits): changes only when
   // the sampling procedure or the world's visibility code changes.
-  const vision::DatasetConfig c = SmallConfig();
+  const vision::DatasetConfig c = SmallDatasetConfig();
   const vision::Plan plan = vision::MakePlan(c, world::WorldParams());
   Fnv1a h;
   h.Add(LabelsCsv(plan.records));
@@ -145,7 +121,7 @@ TEST(DatasetIo, EmptySplitIsAnInputError) {
 }
 
 TEST(DatasetConfigIo, RoundTripsAndRejectsBadKeys) {
-  vision::DatasetConfig c = SmallConfig();
+  vision::DatasetConfig c = SmallDatasetConfig();
   c.motion.spin = true;
   c.lighting.shade_probability = 0.125;
   c.sampling.goal_offsets_m = {-0.1, 0.3};

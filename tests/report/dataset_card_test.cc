@@ -7,34 +7,13 @@
 
 #include "core/rng.h"
 #include "io/files.h"
+#include "support/small_dataset.h"
 #include "support/test_dir.h"
 
 namespace evoball::report {
 namespace {
 
-// Deterministic stand-in for the camera: noise whose level follows the scene's light.
-class NoiseRenderer : public vision::FrameRenderer {
- public:
-  void Render(const vision::Scene& scene, std::uint64_t seed,
-              std::span<const vision::FrameOut> outs) override {
-    for (const vision::FrameOut& o : outs) {
-      Rng rng(seed + static_cast<std::uint64_t>(o.pixels));
-      for (auto& b : o.bytes)
-        b = static_cast<std::uint8_t>(scene.light_level * 80 + rng.UniformInt(std::uint64_t{60}));
-    }
-  }
-};
-
-vision::Dataset SmallDataset() {
-  vision::DatasetConfig c;
-  c.seed = 5;
-  c.counts.per_category = {60, 60, 40, 40};
-  c.splits.train = 20;
-  c.splits.validation = 20;
-  return vision::RenderDataset(
-      c, vision::MakePlan(c, world::WorldParams()),
-      [] { return std::make_unique<NoiseRenderer>(); }, 2);
-}
+using test::SmallDataset;
 
 // Width and height of a PNG (its IHDR chunk).
 std::pair<int, int> PngSize(const std::string& png) {
