@@ -1,5 +1,6 @@
 #include "render/camera_model.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -140,6 +141,41 @@ Optics MakeOptics(const CameraParams& camera, const world::RobotParams& robot) {
 CameraPlacement PlaceCamera(const world::RobotParams& robot, const Pose2& pose) noexcept {
   const Vec2 p = pose.ToWorld({robot.camera_forward_m, 0.0});
   return {Vec3(p.x(), p.y(), robot.camera_height_m), pose.theta};
+}
+
+bool SeeBallDisc(const CameraPlacement& cam, const Vec2& ball_xy, double radius_m,
+                 double tan_half_h, double tan_v, BallDisc* disc) noexcept {
+  const double r = radius_m;
+  const Vec3 centre(ball_xy.x(), ball_xy.y(), r);
+  const Vec3 to_cam = cam.position - centre;
+  const double d = to_cam.norm();
+  if (d <= r * 1.001) return false;
+  const double radius_angle = std::asin(r / d);
+  const Vec3 forward(std::cos(cam.yaw), std::sin(cam.yaw), 0.0);
+  const Vec3 rel = centre - cam.position;
+  const double ahead = rel.dot(forward);
+  const double side = rel.dot(Vec3(-forward.y(), forward.x(), 0.0));
+  const double azimuth = std::atan2(side, ahead);
+  const double half_h = std::atan(tan_half_h);
+  if (std::abs(azimuth) - radius_angle > half_h + DegToRad(2.0)) return false;
+  if (tan_v >= 0.0) {
+    const double elevation = std::atan2(rel.z(), std::hypot(rel.x(), rel.y()));
+    const double half_v = std::atan(tan_v);
+    if (elevation + radius_angle < -half_v - DegToRad(0.5)) return false;
+    if (elevation - radius_angle > half_v + DegToRad(0.5)) return false;
+  }
+  disc->centre = centre;
+  disc->axis = to_cam / d;
+  Vec3 e1 = disc->axis.cross(Vec3(0.0, 0.0, 1.0));
+  if (e1.norm() < 1e-6) e1 = disc->axis.cross(Vec3(1.0, 0.0, 0.0));
+  e1.normalize();
+  disc->e1 = e1;
+  disc->e2 = disc->axis.cross(e1);
+  const double k = r / d;
+  disc->disc_centre = centre + (r * k) * disc->axis;
+  disc->disc_radius = r * std::sqrt(1.0 - k * k);
+  disc->cap = std::acos(k);
+  return true;
 }
 
 namespace {

@@ -41,6 +41,24 @@ struct CameraPlacement {
 /// The camera for a robot pose (camera_forward_m ahead of the axis, camera_height_m up).
 CameraPlacement PlaceCamera(const world::RobotParams& robot, const Pose2& pose) noexcept;
 
+/// The ball as a camera sees it: the tangent circle of the visible cap, on which both cameras
+/// draw the ball's impostor disc.
+struct BallDisc {
+  Vec3 centre{0.0, 0.0, 0.0};       ///< ball centre, m
+  Vec3 axis{0.0, 0.0, 0.0};         ///< unit vector from the ball centre to the camera
+  Vec3 e1{0.0, 0.0, 0.0};           ///< unit vector in the disc, horizontal unless looking down
+  Vec3 e2{0.0, 0.0, 0.0};           ///< unit vector in the disc, axis x e1
+  Vec3 disc_centre{0.0, 0.0, 0.0};  ///< centre of the tangent circle, m (r^2/d towards the camera)
+  double disc_radius = 0.0;         ///< radius of the tangent circle, m (r sqrt(1 - (r/d)^2))
+  double cap = 0.0;                 ///< polar angle of the visible cap's rim, rad (acos(r/d))
+};
+
+/// The disc of a ball of radius_m on the floor at ball_xy seen from cam; false when it is culled:
+/// the camera inside it, the ball beyond the horizontal half-field atan(tan_half_h) + 2 deg, or
+/// (tan_v >= 0 only) beyond the vertical band atan(tan_v) + 0.5 deg.
+bool SeeBallDisc(const CameraPlacement& cam, const Vec2& ball_xy, double radius_m,
+                 double tan_half_h, double tan_v, BallDisc* disc) noexcept;
+
 /// Robot pose at time t_s, linear between substeps (shortest way round for the heading),
 /// clamped to the first and last.
 Pose2 RobotAt(std::span<const world::Substep> substeps, double t_s) noexcept;

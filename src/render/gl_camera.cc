@@ -433,35 +433,15 @@ class GlCamera final : public ViewCamera {
   // the ball is hidden behind or outside the vertical band given by tan_v, or when tan_v < 0 the
   // ball is only culled behind the camera).
   int BuildBall(const CameraPlacement& cam, const Vec2& ball_xy, double tan_v) noexcept {
-    const double r = world_.ball.radius_m;
-    const Vec3 centre(ball_xy.x(), ball_xy.y(), r);
-    const Vec3 to_cam = cam.position - centre;
-    const double d = to_cam.norm();
-    if (d <= r * 1.001) return 0;
-    const double radius_angle = std::asin(r / d);
-    const Vec3 forward(std::cos(cam.yaw), std::sin(cam.yaw), 0.0);
-    const Vec3 rel = centre - cam.position;
-    const double ahead = rel.dot(forward);
-    const double side = rel.dot(Vec3(-forward.y(), forward.x(), 0.0));
-    const double azimuth = std::atan2(side, ahead);
-    const double half_h = std::atan(optics_.tan_half_h);
-    if (std::abs(azimuth) - radius_angle > half_h + DegToRad(2.0)) return 0;
-    if (tan_v >= 0.0) {
-      const double elevation = std::atan2(rel.z(), std::hypot(rel.x(), rel.y()));
-      const double half_v = std::atan(tan_v);
-      if (elevation + radius_angle < -half_v - DegToRad(0.5)) return 0;
-      if (elevation - radius_angle > half_v + DegToRad(0.5)) return 0;
-    }
-    const Vec3 axis = to_cam / d;
-    Vec3 e1 = axis.cross(Vec3(0.0, 0.0, 1.0));
-    if (e1.norm() < 1e-6) e1 = axis.cross(Vec3(1.0, 0.0, 0.0));
-    e1.normalize();
-    const Vec3 e2 = axis.cross(e1);
-    // tangent circle: centre r^2/d towards the camera, radius r sqrt(1 - (r/d)^2).
-    const double k = r / d;
-    const Vec3 disc_centre = centre + (r * k) * axis;
-    const double disc_radius = r * std::sqrt(1.0 - k * k);
-    const double cap = std::acos(k);
+    BallDisc disc;
+    if (!SeeBallDisc(cam, ball_xy, world_.ball.radius_m, optics_.tan_half_h, tan_v, &disc))
+      return 0;
+    const Vec3& axis = disc.axis;
+    const Vec3& e1 = disc.e1;
+    const Vec3& e2 = disc.e2;
+    const Vec3& disc_centre = disc.disc_centre;
+    const double disc_radius = disc.disc_radius;
+    const double cap = disc.cap;
     constexpr int kSide = kBallGrid + 1;
     std::array<SceneVertex, kSide * kSide> grid;
     for (int gj = 0; gj < kSide; ++gj) {

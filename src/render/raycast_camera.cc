@@ -300,34 +300,13 @@ class RaycastCamera final : public ViewCamera {
   Impostor MakeImpostor(const CameraPlacement& cam, const Vec2& ball_xy,
                         double tan_v) const noexcept {
     Impostor imp;
-    const double r = world_.ball.radius_m;
-    const Vec3 centre(ball_xy.x(), ball_xy.y(), r);
-    const Vec3 to_cam = cam.position - centre;
-    const double d = to_cam.norm();
-    if (d <= r * 1.001) return imp;
-    const double radius_angle = std::asin(r / d);
-    const Vec3 forward(std::cos(cam.yaw), std::sin(cam.yaw), 0.0);
-    const Vec3 rel = centre - cam.position;
-    const double ahead = rel.dot(forward);
-    const double side = rel.dot(Vec3(-forward.y(), forward.x(), 0.0));
-    const double azimuth = std::atan2(side, ahead);
-    const double half_h = std::atan(optics_.tan_half_h);
-    if (std::abs(azimuth) - radius_angle > half_h + DegToRad(2.0)) return imp;
-    if (tan_v >= 0.0) {
-      const double elevation = std::atan2(rel.z(), std::hypot(rel.x(), rel.y()));
-      const double half_v = std::atan(tan_v);
-      if (elevation + radius_angle < -half_v - DegToRad(0.5)) return imp;
-      if (elevation - radius_angle > half_v + DegToRad(0.5)) return imp;
-    }
-    const Vec3 axis = to_cam / d;
-    Vec3 e1 = axis.cross(Vec3(0.0, 0.0, 1.0));
-    if (e1.norm() < 1e-6) e1 = axis.cross(Vec3(1.0, 0.0, 0.0));
-    e1.normalize();
-    const Vec3 e2 = axis.cross(e1);
-    const double k = r / d;
-    const Vec3 disc_centre = centre + (r * k) * axis;
-    const double disc_radius = r * std::sqrt(1.0 - k * k);
-    const double cap = std::acos(k);
+    BallDisc disc;
+    if (!SeeBallDisc(cam, ball_xy, world_.ball.radius_m, optics_.tan_half_h, tan_v, &disc))
+      return imp;
+    const Vec3& axis = disc.axis;
+    const Vec3& e1 = disc.e1;
+    const Vec3& e2 = disc.e2;
+    const double cap = disc.cap;
     // shade with the normal of the sphere point seen at each grid vertex (polar angle linear in
     // the radius, clamped at the rim). On the 3 x 3 grid the radii take two values (the four
     // inner vertices, and the rest at or beyond the rim): two sines and cosines serve all 16.
@@ -346,12 +325,12 @@ class RaycastCamera final : public ViewCamera {
       }
     }
     imp.visible = true;
-    imp.centre = centre;
+    imp.centre = disc.centre;
     imp.axis = axis;
     imp.e1 = e1;
     imp.e2 = e2;
-    imp.inv_radius = 1.0 / disc_radius;
-    const Vec3 q = cam.position - disc_centre;
+    imp.inv_radius = 1.0 / disc.disc_radius;
+    const Vec3 q = cam.position - disc.disc_centre;
     imp.u0 = q.dot(e1) * imp.inv_radius;
     imp.v0 = q.dot(e2) * imp.inv_radius;
     imp.du = e1.z() * imp.inv_radius;
@@ -360,7 +339,7 @@ class RaycastCamera final : public ViewCamera {
     // the alpha disc reaches past the tangent circle by at most a texel's half-diagonal, and the
     // circle lies inside the sphere's silhouette cone: a column plane farther than r (with a
     // margin) from the centre misses it.
-    const double reach = 1.01 * r;
+    const double reach = 1.01 * world_.ball.radius_m;
     imp.reach2 = reach * reach;
     return imp;
   }
