@@ -42,25 +42,31 @@ struct EvolveOptions {
   double mpi_timeout_s = 600.0;   ///< --mpi-timeout-s: a silent rank ends the run after this
 };
 
+app::RunOptions SessionOptions(const EvolveOptions& o, const std::vector<std::string>& argv) {
+  app::RunOptions r;
+  r.config = o.config;
+  r.sets = o.sets;
+  if (o.seed_given) r.seed = o.seed;
+  r.out = o.out;
+  r.resume = o.resume;
+  r.force = o.force;
+  r.command_line = argv;
+  r.version = BuildVersion();
+  r.commit = BuildCommit();
+  return r;
+}
+
 // `--islands mpi`: one island per MPI rank (dist/mpi_evolve.h); progress from rank 0 only.
 int RunMpi(const EvolveOptions& o, const std::vector<std::string>& argv) {
   dist::MpiSession session;
   dist::MpiEvolveOptions m;
-  m.config_path = o.config;
-  m.sets = o.sets;
-  if (o.seed_given) m.seed = o.seed;
+  m.run = SessionOptions(o, argv);
   if (o.threads != 0) CheckThreadCount(o.threads, "--threads");
   m.threads = o.threads > 0 ? o.threads
                             : std::clamp(static_cast<int>(std::thread::hardware_concurrency()) /
                                              std::max(1, session.size()),
                                          1, kMaxThreads);
-  m.out = o.out;
-  m.resume = o.resume;
-  m.force = o.force;
   m.timeout_s = o.mpi_timeout_s;
-  m.command_line = argv;
-  m.version = BuildVersion();
-  m.commit = BuildCommit();
   if (!o.quiet && session.rank() == 0)
     m.progress = [](const std::string& line) { fmt::print(stderr, "{}\n", line); };
   if (session.rank() == 0) m.result = [](const std::string& lines) { fmt::print("{}", lines); };
@@ -85,20 +91,6 @@ int RunMpi(const EvolveOptions& o, const std::vector<std::string>& argv) {
     fmt::print(stderr, "evoball: internal error: rank {}: {}\n", session.rank(), e.what());
     session.Abort(1);
   }
-}
-
-app::RunOptions SessionOptions(const EvolveOptions& o, const std::vector<std::string>& argv) {
-  app::RunOptions r;
-  r.config = o.config;
-  r.sets = o.sets;
-  if (o.seed_given) r.seed = o.seed;
-  r.out = o.out;
-  r.resume = o.resume;
-  r.force = o.force;
-  r.command_line = argv;
-  r.version = BuildVersion();
-  r.commit = BuildCommit();
-  return r;
 }
 
 int RunEvolve(const EvolveOptions& o, const std::vector<std::string>& argv) {

@@ -160,17 +160,7 @@ int RunMpiEvolve(MpiSession& session, const MpiEvolveOptions& options) {
 
   // every rank resolves the same config; bad input fails on every rank alike. Rank 0 owns the
   // run (app/run_session.h): with --resume it opens and locks the folder here.
-  app::RunOptions run_options;
-  run_options.config = options.config_path;
-  run_options.sets = options.sets;
-  run_options.seed = options.seed;
-  run_options.out = options.out;
-  run_options.resume = options.resume;
-  run_options.force = options.force;
-  run_options.command_line = options.command_line;
-  run_options.version = options.version;
-  run_options.commit = options.commit;
-  app::RunSession run_session(run_options, /*owner=*/rank == 0);
+  app::RunSession run_session(options.run, /*owner=*/rank == 0);
   tasks::Experiment* experiment = &run_session.experiment();
   const config::RunConfig& run = run_session.run();
   const std::string& config_text = run_session.config_text();
@@ -238,7 +228,7 @@ int RunMpiEvolve(MpiSession& session, const MpiEvolveOptions& options) {
     } else {
       mine = session.Receive(0, kResumeState, timeout);
     }
-    evo.LoadState(mine, options.resume);
+    evo.LoadState(mine, options.run.resume);
     const auto histories = session.Gather(io::FormatStatsCsv(evo.Stats()), kHistory, timeout);
     if (rank == 0)
       for (int r = 0; r < ranks; ++r)

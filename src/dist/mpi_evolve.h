@@ -12,23 +12,16 @@
 #include <string>
 #include <vector>
 
+#include "app/run_session.h"
 #include "dist/mpi_session.h"
 
 namespace evoball::dist {
 
 /// What `evolve --islands mpi` was asked to do (the same flags as plain evolve).
 struct MpiEvolveOptions {
-  std::string config_path;                ///< CONFIG.yaml (with resume: must match the run)
-  std::vector<std::string> sets;          ///< --set key=value overrides
-  std::optional<std::uint64_t> seed;      ///< --seed
-  int threads = 1;                        ///< worker threads per rank
-  std::string out;                        ///< --out (empty: the default run folder)
-  std::string resume;                     ///< --resume DIR (empty: a new run)
-  bool force = false;                     ///< --force
-  double timeout_s = 600.0;               ///< a peer silent this long ends the run (s)
-  std::vector<std::string> command_line;  ///< argv, for provenance.json
-  std::string version;                    ///< evoball version, for provenance.json
-  std::string commit;                     ///< git commit, for provenance.json
+  app::RunOptions run;       ///< the flags of plain evolve: config, --set, --seed, --out, ...
+  int threads = 1;           ///< worker threads per rank
+  double timeout_s = 600.0;  ///< a peer silent this long ends the run (s)
   /// Receives one progress line per generation on rank 0 (may be empty).
   std::function<void(const std::string&)> progress;
   /// Receives the finished run's labelled lines ("run folder:", "best fitness:", ...) on rank 0.
