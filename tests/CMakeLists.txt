@@ -46,6 +46,11 @@ foreach(doc README.md ${doc_files})
            COMMAND ${Python3_EXECUTABLE} ${docs_test} --root ${PROJECT_SOURCE_DIR}
                    --bin $<TARGET_FILE_DIR:evoball> --build ${PROJECT_BINARY_DIR} --doc ${doc})
   set_tests_properties(docs.${name} PROPERTIES LABELS docs)
+  if(doc STREQUAL "docs/python.md" AND NOT EVOBALL_PYTHON_BUILT)
+    # its blocks import the module, which this build does not make (a sanitizer build cannot be
+    # loaded by python3, or pybind11 is missing): ctest lists the test as not run, not passed
+    set_tests_properties(docs.${name} PROPERTIES DISABLED TRUE)
+  endif()
 endforeach()
 add_test(NAME docs.code_blocks COMMAND ${Python3_EXECUTABLE} ${docs_test}
                                        --root ${PROJECT_SOURCE_DIR} --list)

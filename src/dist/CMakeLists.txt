@@ -6,3 +6,7 @@ if(EVOBALL_WITH_MPI)
   target_compile_definitions(evoball_dist PRIVATE EVOBALL_HAVE_MPI=1)
   target_link_libraries(evoball_dist PRIVATE MPI::MPI_CXX)
 endif()
+if(EVOBALL_SANITIZE)
+  # the sanitizer build's dlclose (mpi_session.cc) must be the one shared libraries call
+  target_link_options(evoball_dist INTERFACE "LINKER:--export-dynamic-symbol=dlclose")
+endif()

@@ -16,6 +16,19 @@ bool StartedByMpiLauncher() {
   return std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMI_SIZE") || std::getenv("PMIX_RANK");
 }
 
+}  // namespace evoball::dist
+
+#if defined(__SANITIZE_ADDRESS__)
+/// In an AddressSanitizer build, libraries stay loaded until exit (return 0, "closed"). OpenMPI
+/// unloads its MCA components in MPI_Finalize but keeps what they allocated; LeakSanitizer
+/// then sees those allocations in "<unknown module>", which gcc 12's suppressions cannot
+/// match (google/sanitizers#89). Kept loaded, they are named, and tools/lsan.supp's OpenMPI
+/// lines apply. The linker exports this definition (CMake: --export-dynamic-symbol).
+extern "C" int dlclose(void* /*handle*/) { return 0; }
+#endif
+
+namespace evoball::dist {
+
 #ifdef EVOBALL_HAVE_MPI
 
 bool BuiltWithMpi() { return true; }

@@ -79,15 +79,6 @@ class MpiTest : public ::testing::Test {
     if (!BuiltWithMpi()) GTEST_SKIP() << "built without MPI (EVOBALL_WITH_MPI=OFF)";
     if (std::system("command -v mpirun >/dev/null 2>&1") != 0)
       GTEST_SKIP() << "mpirun not found (apt-get install openmpi-bin)";
-#if defined(__SANITIZE_ADDRESS__)
-    // the ranks' OpenMPI leaks sit in dlopen'd components without frame pointers, where the
-    // fast unwinder stops; only full malloc stacks reach the frames tools/lsan.supp names
-    const char* env = std::getenv("ASAN_OPTIONS");
-    const std::string asan = env != nullptr ? env : "";
-    if (asan.find("fast_unwind_on_malloc") == std::string::npos)
-      setenv("ASAN_OPTIONS", (asan + (asan.empty() ? "" : ":") + "fast_unwind_on_malloc=0").c_str(),
-             1);
-#endif
     dir_ = fs::temp_directory_path() /
            ("evoball_mpi_" + std::to_string(getpid()) + "_" +
             ::testing::UnitTest::GetInstance()->current_test_info()->name());
