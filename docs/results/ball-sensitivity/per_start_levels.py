@@ -9,7 +9,9 @@ each group with its 95% Wilson interval (a 0/1 metric; trials pooled over contro
 optionally writes it as CSV; with --plot, one PNG per factor (the behind group's rate against the
 factor's value, the lut reference and bullet's default as lines).
 
-usage: per_start_levels.py STUDY_DIR CONFIG_YAML [--metric scored] [--behind-deg 105]
+With --behind-deg none every start is in one group, `all`.
+
+usage: per_start_levels.py STUDY_DIR CONFIG_YAML [--metric scored] [--behind-deg 105|none]
                            [--csv OUT] [--plot DIR]
 """
 import csv
@@ -49,9 +51,18 @@ def main():
     study, config = args[0], args[1]
     opts = dict(zip(args[2::2], args[3::2]))
     metric = opts.get("--metric", "scored")
-    behind_deg = float(opts.get("--behind-deg", 105))
     angles = start_angles(config)
-    group_of = ["behind" if a >= behind_deg else "front" for a in angles]
+    if opts.get("--behind-deg") == "none":
+        groups = ("all",)
+        group_of = ["all" for _ in angles]
+        heading = f"{metric} over all starts; 95% Wilson intervals over the pooled trials\n"
+    else:
+        behind_deg = float(opts.get("--behind-deg", 105))
+        groups = ("front", "behind")
+        group_of = ["behind" if a >= behind_deg else "front" for a in angles]
+        heading = (f"{metric} per start group (front: heading < {behind_deg:g} deg off the goal, "
+                   f"starts {[i for i, g in enumerate(group_of) if g == 'front']}; behind: the "
+                   "others); 95% Wilson intervals over the pooled trials\n")
     with open(os.path.join(study, "trials.csv")) as f:
         rows = list(csv.DictReader(f))
     fixed = {"cell", "controller", "condition", "backend", "trial", "start", "repeat", "seed"}
@@ -75,21 +86,19 @@ def main():
     table = []
     for key in order:
         row = {"condition": key[0], "factor": key[1], "value": key[2]}
-        for g in ("front", "behind"):
+        for g in groups:
             k, n = counts[key + (g,)]
             lo, hi = wilson(k, n)
             row.update({f"{g}_k": int(round(k)), f"{g}_n": n, f"{g}_rate": k / n if n else float("nan"),
                         f"{g}_lo": lo, f"{g}_hi": hi})
         table.append(row)
-    print(f"{metric} per start group (front: heading < {behind_deg:g} deg off the goal, starts "
-          f"{[i for i, g in enumerate(group_of) if g == 'front']}; behind: the others); 95% Wilson "
-          "intervals over the pooled trials\n")
-    print("| condition | factor | value | front | behind |")
-    print("|---|---|---|---|---|")
+    print(heading)
+    print("| condition | factor | value | " + " | ".join(groups) + " |")
+    print("|---|---|---|" + "---|" * len(groups))
     for r in table:
         cells = [f"{r[g + '_k']}/{r[g + '_n']} = {r[g + '_rate']:.2f} [{r[g + '_lo']:.2f}, "
-                 f"{r[g + '_hi']:.2f}]" for g in ("front", "behind")]
-        print(f"| {r['condition']} | {r['factor']} | {r['value']} | {cells[0]} | {cells[1]} |")
+                 f"{r[g + '_hi']:.2f}]" for g in groups]
+        print(f"| {r['condition']} | {r['factor']} | {r['value']} | " + " | ".join(cells) + " |")
     if "--csv" in opts:
         with open(opts["--csv"], "w", newline="") as f:
             w = csv.DictWriter(f, fieldnames=list(table[0]))
@@ -106,7 +115,7 @@ def main():
             if not levels:
                 continue
             fig, ax = plt.subplots(figsize=(5, 3.4))
-            for g, colour in (("behind", "C3"), ("front", "C0")):
+            for g, colour in zip(groups[::-1], ("C3", "C0")):
                 xs = [v for v, _ in levels]
                 ys = [r[g + "_rate"] for _, r in levels]
                 lo = [r[g + "_lo"] for _, r in levels]
