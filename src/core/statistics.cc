@@ -262,9 +262,12 @@ std::vector<double> HolmAdjust(std::span<const double> p) {
   return adjusted;
 }
 
-Interval BootstrapMeanCi(std::span<const double> x, int replicates, Rng& rng, double confidence) {
+namespace {
+
+/// The bootstrap means' quantiles at levels lo_level and hi_level (SortedQuantile, type 7).
+Interval BootstrapMeanQuantiles(std::span<const double> x, int replicates, Rng& rng,
+                                double lo_level, double hi_level) {
   EVOBALL_CHECK(!x.empty() && replicates >= 1, "a bootstrap needs data and replicates");
-  EVOBALL_CHECK(confidence > 0.0 && confidence < 1.0, "confidence must lie in (0, 1)");
   const std::uint64_t n = x.size();
   std::vector<double> means(static_cast<std::size_t>(replicates));
   for (double& m : means) {
@@ -275,9 +278,17 @@ Interval BootstrapMeanCi(std::span<const double> x, int replicates, Rng& rng, do
   std::sort(means.begin(), means.end());
   Interval r;
   r.estimate = Mean(x);
-  r.lo = SortedQuantile(means, 0.5 * (1.0 - confidence));
-  r.hi = SortedQuantile(means, 0.5 * (1.0 + confidence));
+  r.lo = SortedQuantile(means, lo_level);
+  r.hi = SortedQuantile(means, hi_level);
   return r;
+}
+
+}  // namespace
+
+Interval BootstrapMeanCi(std::span<const double> x, int replicates, Rng& rng, double confidence) {
+  EVOBALL_CHECK(confidence > 0.0 && confidence < 1.0, "confidence must lie in (0, 1)");
+  return BootstrapMeanQuantiles(x, replicates, rng, 0.5 * (1.0 - confidence),
+                                0.5 * (1.0 + confidence));
 }
 
 Interval ExpandedBootstrapMeanCi(std::span<const double> x, int replicates, Rng& rng,
@@ -289,7 +300,11 @@ Interval ExpandedBootstrapMeanCi(std::span<const double> x, int replicates, Rng&
                                          0.5 + 0.5 * confidence);
   const double tail =
       boost::math::cdf(boost::math::normal_distribution<double>(), -std::sqrt(n / (n - 1.0)) * t);
-  return BootstrapMeanCi(x, replicates, rng, 1.0 - 2.0 * tail);
+  const double widened = 1.0 - 2.0 * tail;
+  // At n = 2 the tail (about 1e-72 for 95%) vanishes against 1: the interval is then the range
+  // of the bootstrap means, taken at the tail levels themselves.
+  if (widened >= 1.0) return BootstrapMeanQuantiles(x, replicates, rng, tail, 1.0 - tail);
+  return BootstrapMeanCi(x, replicates, rng, widened);
 }
 
 double CohensD(std::span<const double> a, std::span<const double> b) {

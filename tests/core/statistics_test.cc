@@ -381,5 +381,17 @@ TEST(StatisticsTest, ExpandedBootstrapIsWiderThanPercentileAndStaysInTheDataRang
   EXPECT_EQ(single.hi, 4.0);
 }
 
+TEST(StatisticsTest, ExpandedBootstrapOfTwoValuesIsTheRangeOfTheBootstrapMeans) {
+  // n = 2: the widened tail Phi(-sqrt(2) t_1(0.975)) is about 1e-72, so 1 - 2 tail rounds to 1;
+  // the interval is then the range of the bootstrap means (here 0 and 1: 2000 resamples of
+  // {0, 1} all but surely include both {0, 0} and {1, 1}).
+  const std::vector<double> two{0.0, 1.0};
+  Rng rng = Rng::Derive(11, {2});
+  const Interval e = ExpandedBootstrapMeanCi(two, 2000, rng);
+  EXPECT_EQ(e.estimate, 0.5);
+  EXPECT_EQ(e.lo, 0.0);
+  EXPECT_EQ(e.hi, 1.0);
+}
+
 }  // namespace
 }  // namespace evoball
