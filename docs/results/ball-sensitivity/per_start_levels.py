@@ -7,7 +7,8 @@ robot's heading and its direction to the goal centre: `front` (below --behind-de
 (at or above it). Prints a Markdown table: per level, the mean of METRIC (default `scored`) from
 each group with its 95% Wilson interval (a 0/1 metric; trials pooled over controllers), and
 optionally writes it as CSV; with --plot, one PNG per factor (the behind group's rate against the
-factor's value, the lut reference and bullet's default as lines).
+factor's value, the lut reference as a dashed line; for the levels of a crossed design, the
+first factor on the x axis and one line per value of the others).
 
 With --behind-deg none every start is in one group, `all`.
 
@@ -74,7 +75,11 @@ def main():
     order = []
     for r in rows:
         set_factors = [(k, r[k]) for k in factors if r[k] != ""]
-        key = (r["condition"],) + (set_factors[0] if set_factors else ("default", ""))
+        if set_factors:
+            key = (r["condition"], ", ".join(k for k, _ in set_factors),
+                   ", ".join(v for _, v in set_factors))
+        else:
+            key = (r["condition"], "default", "")
         if key not in order:
             order.append(key)
         g = group_of[int(r["start"])]
@@ -110,30 +115,42 @@ def main():
         import matplotlib.pyplot as plt
         os.makedirs(opts["--plot"], exist_ok=True)
         ref = [r for r in table if r["factor"] == "default"]
-        for factor in factors:
-            levels = sorted((float(r["value"]), r) for r in table if r["factor"] == factor)
-            if not levels:
+        crossed = sorted({r["factor"] for r in table if ", " in r["factor"]})
+        for factor in factors + crossed:
+            # one line per value of the other factors of a crossed level (first factor on x)
+            lines = defaultdict(list)
+            for r in table:
+                if r["factor"] == factor:
+                    values = r["value"].split(", ")
+                    lines[", ".join(values[1:])].append((float(values[0]), r))
+            if not lines:
                 continue
+            names = factor.split(", ")
             fig, ax = plt.subplots(figsize=(5, 3.4))
+            for i, (rest, levels) in enumerate(sorted(lines.items())):
+                levels.sort(key=lambda vr: vr[0])
+                suffix = f", {', '.join(names[1:])} = {rest}" if rest else ""
+                for g, colour in zip(groups[::-1], ("C3", "C0")):
+                    xs = [v for v, _ in levels]
+                    ys = [r[g + "_rate"] for _, r in levels]
+                    lo = [r[g + "_lo"] for _, r in levels]
+                    hi = [r[g + "_hi"] for _, r in levels]
+                    style = ("o-", "s--", "^:")[i % 3]
+                    ax.fill_between(xs, lo, hi, color=colour, alpha=0.15)
+                    ax.plot(xs, ys, style, color=colour, label=f"bullet, {g}{suffix}")
             for g, colour in zip(groups[::-1], ("C3", "C0")):
-                xs = [v for v, _ in levels]
-                ys = [r[g + "_rate"] for _, r in levels]
-                lo = [r[g + "_lo"] for _, r in levels]
-                hi = [r[g + "_hi"] for _, r in levels]
-                ax.fill_between(xs, lo, hi, color=colour, alpha=0.2)
-                ax.plot(xs, ys, "o-", color=colour, label=f"bullet, {g}")
                 for r in ref:
-                    ax.axhline(r[g + "_rate"], color=colour, ls="--", lw=1,
+                    ax.axhline(r[g + "_rate"], color=colour, ls="-.", lw=1,
                                label=f"{r['condition']}, {g}")
-            if factor in ("bullet.ball_rolling_resistance",):
+            if names[0] == "bullet.ball_rolling_resistance":
                 ax.set_xscale("log")
-            ax.set_xlabel(factor)
+            ax.set_xlabel(names[0])
             ax.set_ylabel(f"{metric} rate")
             ax.set_ylim(-0.02, 1.02)
             ax.legend(fontsize=7)
             fig.tight_layout()
-            fig.savefig(os.path.join(opts["--plot"], f"starts-{factor.replace('.', '_')}-{metric}.png"),
-                        dpi=120)
+            name = factor.replace(".", "_").replace(", ", "-x-")
+            fig.savefig(os.path.join(opts["--plot"], f"starts-{name}-{metric}.png"), dpi=120)
             plt.close(fig)
 
 
