@@ -9,6 +9,7 @@ per start, over the trials from the chosen starts:
   d_mean   body-to-nearest-wall distance averaged over the trajectory, mm
   near     fraction of steps with the body within 10 mm of a wall
   along_mm robot path length while within 10 mm of a wall, mm (a wall-following tour is long)
+  first    median and largest step of the first ball detection
   radius   median turning radius of the search (steps without the ball detected, moving more
            than 1 mm and turning), mm: path length / heading change of each such step
 Body-to-wall distance = min(x, L - x, y, W - y) - robot radius, pitch 0.8 x 0.7 m, radius 28.5 mm.
@@ -66,11 +67,12 @@ def trials_of(folder):
                        % (2 * math.pi) - math.pi)
             if dist > 0.001 and turn > 1e-6:
                 radii.append(dist / turn)
+        first = next((int(r["step"]) for r in steps if r["ball_detector"] != "0"), len(steps))
         v = verdict[(start, repeat)]
         out.append({"start": start, "repeat": repeat, "reached": v["reached_ball"] == "1",
                     "hit": v["robot_hit_wall"] == "1" or any(r["robot_wall"] == "1" for r in steps),
                     "d_mean": sum(d) / len(d), "near": sum(x < NEAR_M for x in d) / len(d),
-                    "along": along, "radii": radii})
+                    "along": along, "radii": radii, "first": first})
     return out
 
 
@@ -106,15 +108,18 @@ def main():
                           "near": sum(t["near"] for t in ts) / n,
                           "along_mm": 1000 * sum(t["along"] for t in ts) / n,
                           "along_max_mm": 1000 * max(t["along"] for t in ts),
-                          "search_radius_mm": 1000 * median([x for t in ts for x in t["radii"]])})
+                          "search_radius_mm": 1000 * median([x for t in ts for x in t["radii"]]),
+                          "first_detection_median": median([t["first"] for t in ts]),
+                          "first_detection_max": max(t["first"] for t in ts)})
     print("| controllers | start | reached the ball | touched a wall | mean body-wall distance, mm "
           "| steps within 10 mm of a wall | path within 10 mm of a wall, mean / max, mm "
-          "| median search turning radius, mm |")
-    print("|---|---|---|---|---|---|---|---|")
+          "| median search turning radius, mm | first ball detection, median / max step |")
+    print("|---|---|---|---|---|---|---|---|---|")
     for r in table:
         print(f"| {r['group']} | {r['start']} | {r['reached']}/{r['trials']} | {r['hit']}/{r['trials']} "
               f"| {r['d_mean_mm']:.1f} | {100 * r['near']:.0f}% | {r['along_mm']:.0f} / "
-              f"{r['along_max_mm']:.0f} | {r['search_radius_mm']:.0f} |")
+              f"{r['along_max_mm']:.0f} | {r['search_radius_mm']:.0f} "
+              f"| {r['first_detection_median']:g} / {r['first_detection_max']} |")
     if csv_out:
         with open(csv_out, "w", newline="") as f:
             w = csv.DictWriter(f, fieldnames=list(table[0]))
