@@ -54,9 +54,8 @@ def main():
                   f"| {sum(corner)}/{len(corner)} | {sum(wall)}/{len(wall)} | {clean} of {len(ctrls)} |")
     summary = json.load(open(os.path.join(study, "summary.json")))
     print()
-    print("| training | bullet - lut fitness, per controller (Welch p after Holm < 0.05 marked *) "
-          "| transferability rho over all controllers |")
-    print("|---|---|---|")
+    print("| training | bullet - lut fitness, per controller (Welch p after Holm < 0.05 marked *) |")
+    print("|---|---|")
     for comp in summary["comparisons"]:
         fit = comp["metrics"]["fitness"] if "metrics" in comp else comp["fitness"]
         per = fit["controllers"]
@@ -68,7 +67,9 @@ def main():
                     continue
                 star = "*" if p["welch_p_holm"] is not None and p["welch_p_holm"] < 0.05 else ""
                 cells.append(f"{p['controller'].split('/')[2]} {p['difference']:+.1f}{star}")
-            print(f"| {b} | {', '.join(cells)} | {rho['rho']:.2f} [{rho['ci_lo']:.2f}, {rho['ci_hi']:.2f}] |")
+            print(f"| {b} | {', '.join(cells)} |")
+        print(f"\ntransferability rank correlation over all {rho['n']} controllers: rho = "
+              f"{rho['rho']:.2f} [{rho['ci_lo']:.2f}, {rho['ci_hi']:.2f}], p = {rho['p']:.3f}")
 
 
 if __name__ == "__main__":
