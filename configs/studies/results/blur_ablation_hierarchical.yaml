@@ -10,15 +10,15 @@ conditions:
     backend: bullet
     set: {sensors.source: live, sensors.ball_detector: docs/results/sensors/ball_detector.yaml,
       sensors.goal_detector: docs/results/sensors/goal_detector.yaml,
-      sensors.ball_position: docs/results/sensors/ball_position.yaml, camera.blur.enabled: false, children: "[primitives/pushing_s4.txt, primitives/spiralling_s3.txt]"}
+      sensors.ball_position: docs/results/sensors/ball_position.yaml, camera.blur.enabled: false, children: "[configs/primitives/pushing_s4.txt, configs/primitives/spiralling_s3.txt]"}
   blur:
     backend: bullet
     set: {sensors.source: live, sensors.ball_detector: docs/results/sensors/ball_detector.yaml,
       sensors.goal_detector: docs/results/sensors/goal_detector.yaml,
-      sensors.ball_position: docs/results/sensors/ball_position.yaml, children: "[primitives/pushing_s4.txt, primitives/spiralling_s3.txt]"}
+      sensors.ball_position: docs/results/sensors/ball_position.yaml, children: "[configs/primitives/pushing_s4.txt, configs/primitives/spiralling_s3.txt]"}
   lut:
     backend: lut
-    set: {children: "[primitives/pushing_s4.txt, primitives/spiralling_s3.txt]"}
+    set: {children: "[configs/primitives/pushing_s4.txt, configs/primitives/spiralling_s3.txt]"}
 trials: {repeats: 10, seed: 7}
 metrics: [fitness, success, scored]
 bootstrap: 2000

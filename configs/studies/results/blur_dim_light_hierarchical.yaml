@@ -10,17 +10,17 @@ conditions:
     backend: bullet
     set: {sensors.source: live, sensors.ball_detector: docs/results/sensors/ball_detector.yaml,
       sensors.goal_detector: docs/results/sensors/goal_detector.yaml,
-      sensors.ball_position: docs/results/sensors/ball_position.yaml, sensors.light_level: 0.6, children: "[primitives/pushing_s4.txt, primitives/spiralling_s3.txt]"}
+      sensors.ball_position: docs/results/sensors/ball_position.yaml, sensors.light_level: 0.6, children: "[configs/primitives/pushing_s4.txt, configs/primitives/spiralling_s3.txt]"}
   still:
     backend: bullet
     set: {sensors.source: live, sensors.ball_detector: docs/results/sensors/ball_detector.yaml,
       sensors.goal_detector: docs/results/sensors/goal_detector.yaml,
-      sensors.ball_position: docs/results/sensors/ball_position.yaml, sensors.light_level: 0.6, camera.blur.enabled: false, children: "[primitives/pushing_s4.txt, primitives/spiralling_s3.txt]"}
+      sensors.ball_position: docs/results/sensors/ball_position.yaml, sensors.light_level: 0.6, camera.blur.enabled: false, children: "[configs/primitives/pushing_s4.txt, configs/primitives/spiralling_s3.txt]"}
   spinning:
     backend: bullet
     set: {sensors.source: live, sensors.ball_detector: docs/results/sensors/ball_detector.yaml,
       sensors.goal_detector: docs/results/blur-trained-sensors/sensors/goal_detector_spinning.yaml,
-      sensors.ball_position: docs/results/sensors/ball_position.yaml, sensors.light_level: 0.6, children: "[primitives/pushing_s4.txt, primitives/spiralling_s3.txt]"}
+      sensors.ball_position: docs/results/sensors/ball_position.yaml, sensors.light_level: 0.6, children: "[configs/primitives/pushing_s4.txt, configs/primitives/spiralling_s3.txt]"}
 trials: {repeats: 10, seed: 7}
 metrics: [fitness, success, scored]
 bootstrap: 2000
