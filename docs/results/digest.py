@@ -10,7 +10,7 @@ SE = sqrt(sum_c s_c^2 / n_c) / C (C controllers, s_c the sd of controller c's tr
 count): the uncertainty of the trials, for these controllers, not of a population of
 controllers. The gap pairs each trial with the reference's trial of the same controller and
 seed (the study's common random numbers) and does the same on the per-trial differences.
-Success counts are out of every trial of the level. Welch per controller (Holm over the
+Success counts are out of every trial of the level; a rate's interval is clipped to [0, 1]. Welch per controller (Holm over the
 controllers) comes from summary.json.
 
 usage: digest.py STUDY_FOLDER [--split K]
@@ -36,8 +36,9 @@ def Stratified(groups):
     return mean, mean - half, mean + half
 
 
-def Fmt(t, digits):
-    return f"{t[0]:.{digits}f} [{t[1]:.{digits}f}, {t[2]:.{digits}f}]"
+def Fmt(t, digits, lo=-math.inf, hi=math.inf):
+    """mean [lo, hi], the interval clipped to [lo, hi] (a rate's to [0, 1])."""
+    return f"{t[0]:.{digits}f} [{max(lo, t[1]):.{digits}f}, {min(hi, t[2]):.{digits}f}]"
 
 
 def Level(row, factors):
@@ -85,7 +86,7 @@ def main(argv):
             fit = [[v[1] for t, v in sorted(c.items()) if keep(v)] for c in ctrl.values()]
             suc = [[v[2] for t, v in sorted(c.items()) if keep(v)] for c in ctrl.values()]
             k, n = sum(map(sum, suc)), sum(map(len, suc))
-            cells = [f"{label}`{level}`", f"{k}/{n}", Fmt(Stratified(suc), 3),
+            cells = [f"{label}`{level}`", f"{k}/{n}", Fmt(Stratified(suc), 3, 0.0, 1.0),
                      Fmt(Stratified(fit), 1)]
             if level == reference:
                 cells += ["(reference)", "", ""]
@@ -98,7 +99,7 @@ def main(argv):
                     dfit.append([a[1] - b[1] for a, b in pairs])
                     dsuc.append([a[2] - b[2] for a, b in pairs])
                 cond = level.split(" ")[0]
-                cells += [Fmt(Stratified(dsuc), 3), Fmt(Stratified(dfit), 1),
+                cells += [Fmt(Stratified(dsuc), 3, -1.0, 1.0), Fmt(Stratified(dfit), 1),
                           holm.get(cond, "") if label == "" else ""]
             print("| " + " | ".join(cells) + " |")
 

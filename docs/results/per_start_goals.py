@@ -2,9 +2,11 @@
 """Goals per start of a push-to-goal transfer study (section 8.7: "the Khepera can start facing
 up to 90 degrees from the goal and be able to score"). Reads a study's trials.csv and the
 config's starts; prints a Markdown table: per start, the angle between the robot's heading and
-its direction to the goal centre, and goals / trials per controller and backend.
+its direction to the goal centre, and goals / trials per controller and condition (a study's
+`condition` column; the `backend` column of a transfer's trials.csv). --pool sums over the
+controllers.
 
-usage: per_start_goals.py TRIALS_CSV CONFIG_YAML [--csv OUT]
+usage: per_start_goals.py TRIALS_CSV CONFIG_YAML [--pool] [--csv OUT]
 """
 import csv
 import math
@@ -33,11 +35,12 @@ def main():
     goals = defaultdict(lambda: [0, 0])
     keys = []
     for r in csv.DictReader(open(trials)):
-        k = (r["controller"].split("/")[-1].replace(".sexpr", ""), r["backend"])
+        name = r["controller"].split("/")[-1].replace(".sexpr", "")
+        k = ("all" if "--pool" in sys.argv else name, r.get("condition") or r["backend"])
         if k not in keys:
             keys.append(k)
         g = goals[(k, int(r["start"]))]
-        g[0] += int(r["scored"])
+        g[0] += int(float(r["scored"]))
         g[1] += 1
     print("| start (x, y, heading) | off the goal | " +
           " | ".join(f"{c} {b}" for c, b in keys) + " |")
