@@ -1,6 +1,6 @@
 # Is the loss in bullet the ball's doing? lut with a rolling ball (monolithic push to goal) against bullet.
-# Regenerates docs/results/ball-model-ablation as a study (was a part of
-# docs/results/run_studies.sh): evoball study configs/studies/results/ball_model_ablation_monolithic.yaml --out runs/results/ball_model_ablation_monolithic --threads 2
+# Regenerates docs/results/ball-model-ablation/study-monolithic/ (tools/check_results configs/studies/results/ball_model_ablation_monolithic.yaml checks it):
+# evoball study configs/studies/results/ball_model_ablation_monolithic.yaml --out runs/results/ball_model_ablation_monolithic --threads 2
 config: configs/push_to_goal_monolithic.yaml
 controllers:
   - docs/results/blur-ablation/controllers/ptg-mono-s?.sexpr

@@ -1,7 +1,7 @@
 # Motion blur in bullet (hierarchical push to goal): still frames (reference) against blurred
 # frames and against lut, same trial seeds.
-# Regenerates docs/results/blur-ablation as a study (was a part of
-# docs/results/run_studies.sh): evoball study configs/studies/results/blur_ablation_hierarchical.yaml --out runs/results/blur_ablation_hierarchical --threads 2
+# Regenerates docs/results/blur-ablation/study-hierarchical/ (tools/check_results configs/studies/results/blur_ablation_hierarchical.yaml checks it):
+# evoball study configs/studies/results/blur_ablation_hierarchical.yaml --out runs/results/blur_ablation_hierarchical --threads 2
 config: configs/push_to_goal_hierarchical.yaml
 controllers:
   - docs/results/blur-ablation/controllers/ptg-hier-s?.sexpr

@@ -1,7 +1,7 @@
 # Motion blur in bullet (monolithic push to goal): still frames (reference) against blurred
 # frames and against lut, same trial seeds.
-# Regenerates docs/results/blur-ablation as a study (was a part of
-# docs/results/run_studies.sh): evoball study configs/studies/results/blur_ablation_monolithic.yaml --out runs/results/blur_ablation_monolithic --threads 2
+# Regenerates docs/results/blur-ablation/study-monolithic/ (tools/check_results configs/studies/results/blur_ablation_monolithic.yaml checks it):
+# evoball study configs/studies/results/blur_ablation_monolithic.yaml --out runs/results/blur_ablation_monolithic --threads 2
 config: configs/push_to_goal_monolithic.yaml
 controllers:
   - docs/results/blur-ablation/controllers/ptg-mono-s?.sexpr

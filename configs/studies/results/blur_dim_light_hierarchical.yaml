@@ -1,7 +1,7 @@
 # A dimmer room (light 0.6): blur (static-trained sensors, reference) against still frames and
 # against the spinning-trained goal detector, hierarchical push to goal.
-# Regenerates docs/results/blur-dim-light as a study (was a part of
-# docs/results/run_studies.sh): evoball study configs/studies/results/blur_dim_light_hierarchical.yaml --out runs/results/blur_dim_light_hierarchical --threads 2
+# Regenerates docs/results/blur-dim-light/study-hierarchical/ (tools/check_results configs/studies/results/blur_dim_light_hierarchical.yaml checks it):
+# evoball study configs/studies/results/blur_dim_light_hierarchical.yaml --out runs/results/blur_dim_light_hierarchical --threads 2
 config: configs/push_to_goal_hierarchical.yaml
 controllers:
   - docs/results/blur-ablation/controllers/ptg-hier-s?.sexpr

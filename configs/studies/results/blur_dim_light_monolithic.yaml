@@ -1,6 +1,6 @@
 # A dimmer room (light 0.6): blur (reference) against still frames, monolithic push to goal.
-# Regenerates docs/results/blur-dim-light as a study (was a part of
-# docs/results/run_studies.sh): evoball study configs/studies/results/blur_dim_light_monolithic.yaml --out runs/results/blur_dim_light_monolithic --threads 2
+# Regenerates docs/results/blur-dim-light/study-monolithic/ (tools/check_results configs/studies/results/blur_dim_light_monolithic.yaml checks it):
+# evoball study configs/studies/results/blur_dim_light_monolithic.yaml --out runs/results/blur_dim_light_monolithic --threads 2
 config: configs/push_to_goal_monolithic.yaml
 controllers:
   - docs/results/blur-ablation/controllers/ptg-mono-s?.sexpr

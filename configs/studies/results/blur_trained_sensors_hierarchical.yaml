@@ -1,7 +1,7 @@
 # A goal detector trained on spinning, blurred images (hierarchical push to goal): bullet with it
 # (reference) against bullet with the static-trained detector and against lut.
-# Regenerates docs/results/blur-trained-sensors as a study (was a part of
-# docs/results/run_studies.sh): evoball study configs/studies/results/blur_trained_sensors_hierarchical.yaml --out runs/results/blur_trained_sensors_hierarchical --threads 2
+# Regenerates docs/results/blur-trained-sensors/study-hierarchical/ (tools/check_results configs/studies/results/blur_trained_sensors_hierarchical.yaml checks it):
+# evoball study configs/studies/results/blur_trained_sensors_hierarchical.yaml --out runs/results/blur_trained_sensors_hierarchical --threads 2
 config: configs/push_to_goal_hierarchical.yaml
 controllers:
   - docs/results/blur-ablation/controllers/ptg-hier-s?.sexpr

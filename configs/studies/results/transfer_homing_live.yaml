@@ -1,6 +1,6 @@
 # Ball homing: the eight lut best-of-runs carried to bullet with live sensors.
-# Regenerates docs/results/transfer_homing_live as a study (was a part of
-# docs/results/run_studies.sh): evoball study configs/studies/results/transfer_homing_live.yaml --out runs/results/transfer_homing_live --threads 2
+# Regenerates docs/results/transfer-homing-live/study/ (tools/check_results configs/studies/results/transfer_homing_live.yaml checks it):
+# evoball study configs/studies/results/transfer_homing_live.yaml --out runs/results/transfer_homing_live --threads 2
 config: configs/ball_homing.yaml
 controllers:
   - docs/results/transfer-homing-live/controllers/*.sexpr

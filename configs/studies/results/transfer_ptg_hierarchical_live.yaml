@@ -1,6 +1,6 @@
 # Push to goal, hierarchical (over the earlier spiralling primitive): lut to bullet, live sensors.
-# Regenerates docs/results/transfer_ptg_hierarchical_live as a study (was a part of
-# docs/results/run_studies.sh): evoball study configs/studies/results/transfer_ptg_hierarchical_live.yaml --out runs/results/transfer_ptg_hierarchical_live --threads 2
+# Regenerates docs/results/transfer-ptg-hierarchical-live/study/ (tools/check_results configs/studies/results/transfer_ptg_hierarchical_live.yaml checks it):
+# evoball study configs/studies/results/transfer_ptg_hierarchical_live.yaml --out runs/results/transfer_ptg_hierarchical_live --threads 2
 config: configs/push_to_goal_hierarchical.yaml
 controllers:
   - docs/results/transfer-ptg-hierarchical-live/controllers/*.sexpr

@@ -1,6 +1,6 @@
 # Push to goal, monolithic: lut to bullet, live sensors.
-# Regenerates docs/results/transfer_ptg_monolithic_live as a study (was a part of
-# docs/results/run_studies.sh): evoball study configs/studies/results/transfer_ptg_monolithic_live.yaml --out runs/results/transfer_ptg_monolithic_live --threads 2
+# Regenerates docs/results/transfer-ptg-monolithic-live/study/ (tools/check_results configs/studies/results/transfer_ptg_monolithic_live.yaml checks it):
+# evoball study configs/studies/results/transfer_ptg_monolithic_live.yaml --out runs/results/transfer_ptg_monolithic_live --threads 2
 config: configs/push_to_goal_monolithic.yaml
 controllers:
   - docs/results/transfer-ptg-monolithic-live/controllers/*.sexpr

@@ -1,6 +1,6 @@
 # Push to goal, monolithic with the hierarchical runs' GP parameters: lut to bullet, live sensors.
-# Regenerates docs/results/transfer_ptg_monolithic_same_live as a study (was a part of
-# docs/results/run_studies.sh): evoball study configs/studies/results/transfer_ptg_monolithic_same_live.yaml --out runs/results/transfer_ptg_monolithic_same_live --threads 2
+# Regenerates docs/results/transfer-ptg-monolithic-same-live/study/ (tools/check_results configs/studies/results/transfer_ptg_monolithic_same_live.yaml checks it):
+# evoball study configs/studies/results/transfer_ptg_monolithic_same_live.yaml --out runs/results/transfer_ptg_monolithic_same_live --threads 2
 config: configs/push_to_goal_monolithic.yaml
 controllers:
   - docs/results/transfer-ptg-monolithic-same-live/controllers/*.sexpr

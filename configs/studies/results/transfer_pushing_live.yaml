@@ -1,6 +1,6 @@
 # Ball pushing: the lut best-of-runs carried to bullet with live sensors.
-# Regenerates docs/results/transfer_pushing_live as a study (was a part of
-# docs/results/run_studies.sh): evoball study configs/studies/results/transfer_pushing_live.yaml --out runs/results/transfer_pushing_live --threads 2
+# Regenerates docs/results/transfer-pushing-live/study/ (tools/check_results configs/studies/results/transfer_pushing_live.yaml checks it):
+# evoball study configs/studies/results/transfer_pushing_live.yaml --out runs/results/transfer_pushing_live --threads 2
 config: configs/ball_pushing.yaml
 controllers:
   - docs/results/transfer-pushing-live/controllers/*.sexpr
