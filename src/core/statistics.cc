@@ -289,7 +289,9 @@ Interval ExpandedBootstrapMeanCi(std::span<const double> x, int replicates, Rng&
                                          0.5 + 0.5 * confidence);
   const double tail =
       boost::math::cdf(boost::math::normal_distribution<double>(), -std::sqrt(n / (n - 1.0)) * t);
-  return BootstrapMeanCi(x, replicates, rng, 1.0 - 2.0 * tail);
+  // at n = 2 the widened level rounds to 1 (tail ~1e-72): the interval is then the range of the
+  // bootstrap means
+  return BootstrapMeanCi(x, replicates, rng, std::min(1.0 - 2.0 * tail, std::nextafter(1.0, 0.0)));
 }
 
 double CohensD(std::span<const double> a, std::span<const double> b) {

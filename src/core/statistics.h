@@ -148,7 +148,8 @@ Interval BootstrapMeanCi(std::span<const double> x, int replicates, Rng& rng,
 /// instead of (1 -+ confidence) / 2. This corrects the percentile interval's narrowness bias
 /// (the plug-in sd and z instead of t), which makes it under-cover at small n (about 93% at
 /// n = 24 for a nominal 95%), and keeps it inside the range of the data. x of one value gives
-/// [x, x]. Same resampling (and rng advance) as BootstrapMeanCi.
+/// [x, x]; at n = 2 the widened level rounds to 1 and the interval is the bootstrap means' range.
+/// Same resampling (and rng advance) as BootstrapMeanCi.
 Interval ExpandedBootstrapMeanCi(std::span<const double> x, int replicates, Rng& rng,
                                  double confidence = 0.95);
 

@@ -177,9 +177,15 @@ int ClipPlane(const ClipVertex* in, int n, double sign, ClipVertex* out) noexcep
 class GlCamera final : public ViewCamera {
  public:
   GlCamera(std::unique_ptr<GlContext> context, const GlApi& gl, const CameraParams& camera,
-           const world::WorldParams& world, const SceneAppearance& appearance)
-      : ViewCamera(camera, world, appearance), context_(std::move(context)), gl_(gl) {
-    fbo_height_ = std::max(optics_.rows * max_views_, kCoverageRows);
+           const world::WorldParams& world, const SceneAppearance& appearance, int refine)
+      : ViewCamera(camera, world, appearance),
+        context_(std::move(context)),
+        gl_(gl),
+        refine_(refine) {
+    EVOBALL_CHECK(refine_ >= 1 && refine_ % 2 == 1 && optics_.rows * max_views_ * refine_ <= 16384,
+                  "refine must be odd, >= 1, and keep the framebuffer within 16384 rows");
+    fb_columns_ = optics_.columns * refine_;
+    fbo_height_ = std::max(optics_.rows * max_views_ * refine_, kCoverageRows);
     context_->Bind();
     const char* version = reinterpret_cast<const char*>(gl_.GetString(GL_VERSION));
     if (version == nullptr || std::atof(version) < 3.0)
@@ -188,7 +194,7 @@ class GlCamera final : public ViewCamera {
                               context_->install_hint());
     SetUpGl();
     BuildScene();
-    colour_.resize(static_cast<std::size_t>(optics_.columns) * fbo_height_);
+    colour_.resize(static_cast<std::size_t>(fb_columns_) * fbo_height_);
     depth_.resize(colour_.size());
     column_sum_.resize(optics_.columns);
     // warm-up: the first frame compiles llvmpipe's shaders (~35 ms); later frames are fast.
@@ -252,7 +258,7 @@ class GlCamera final : public ViewCamera {
     // used): clearing a whole framebuffer is llvmpipe's fast clear, a scissored clear is drawn.
     // The coverage query's framebuffer (kCoverageRows) slots in by height.
     for (int bands = 1;; bands *= 2) {
-      heights_.push_back(optics_.rows * std::min(bands, max_views_));
+      heights_.push_back(optics_.rows * std::min(bands, max_views_) * refine_);
       if (bands >= max_views_) break;
     }
     heights_.push_back(kCoverageRows);
@@ -266,11 +272,11 @@ class GlCamera final : public ViewCamera {
     for (int i = 0; i < count; ++i) {
       gl_.BindFramebuffer(GL_FRAMEBUFFER, fbos_[i]);
       gl_.BindRenderbuffer(GL_RENDERBUFFER, renderbuffers_[2 * i]);
-      gl_.RenderbufferStorage(GL_RENDERBUFFER, GL_R32F, optics_.columns, heights_[i]);
+      gl_.RenderbufferStorage(GL_RENDERBUFFER, GL_R32F, fb_columns_, heights_[i]);
       gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
                                   renderbuffers_[2 * i]);
       gl_.BindRenderbuffer(GL_RENDERBUFFER, renderbuffers_[2 * i + 1]);
-      gl_.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, optics_.columns, heights_[i]);
+      gl_.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, fb_columns_, heights_[i]);
       gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
                                   renderbuffers_[2 * i + 1]);
       if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
@@ -560,8 +566,11 @@ class GlCamera final : public ViewCamera {
     const int rows = optics_.rows, cols = optics_.columns;
     const float bg = static_cast<float>(background_);
     gl_.ClearColor(bg, bg, bg, 1.0f);
-    UseFramebuffer(rows * n);
-    gl_.Viewport(0, 0, cols, rows * n);
+    // with refine_ > 1 every sample is the centre of the middle one of refine_ x refine_ finer
+    // framebuffer pixels: the same point, on a rasteriser grid refine_ times finer
+    const int fine_cols = cols * refine_, fine_rows = rows * n * refine_, mid = refine_ / 2;
+    UseFramebuffer(fine_rows);
+    gl_.Viewport(0, 0, fine_cols, fine_rows);
     // Inside the convex pitch no wall or floor hides another, and the goal and then the ball are
     // drawn after the walls: painter's order is exact, so the depth buffer is only kept when
     // shaded patches need the distance of each sample. Bands never overlap, so drawing every
@@ -584,8 +593,9 @@ class GlCamera final : public ViewCamera {
       counts[2] += EmitQuads(std::span(ball_.data(), ball), m, k, n, false, Region(2) + counts[2]);
     }
     DrawRegions(counts);
-    gl_.ReadPixels(0, 0, cols, rows * n, GL_RED, GL_FLOAT, colour_.data());
-    if (shaded) gl_.ReadPixels(0, 0, cols, rows * n, GL_DEPTH_COMPONENT, GL_FLOAT, depth_.data());
+    gl_.ReadPixels(0, 0, fine_cols, fine_rows, GL_RED, GL_FLOAT, colour_.data());
+    if (shaded)
+      gl_.ReadPixels(0, 0, fine_cols, fine_rows, GL_DEPTH_COMPONENT, GL_FLOAT, depth_.data());
     std::fill(irradiance_.begin(), irradiance_.end(), 0.0);
     for (int k = 0; k < n; ++k) {
       std::fill(column_sum_.begin(), column_sum_.end(), 0.0);
@@ -594,21 +604,24 @@ class GlCamera final : public ViewCamera {
       const Vec2 right(fwd.y(), -fwd.x());
       const Vec2 origin = cam.position.head<2>();
       for (int r = 0; r < rows; ++r) {
-        const float* row = colour_.data() + static_cast<std::size_t>(k * rows + r) * cols;
+        const std::size_t line =
+            static_cast<std::size_t>((k * rows + r) * refine_ + mid) * fine_cols + mid;
+        const float* row = colour_.data() + line;
         const double w = optics_.row_weight[r];
         if (!shaded) {
-          for (int c = 0; c < cols; ++c) column_sum_[c] += w * row[c];
+          for (int c = 0; c < cols; ++c) column_sum_[c] += w * row[c * refine_];
           continue;
         }
-        const float* drow = depth_.data() + static_cast<std::size_t>(k * rows + r) * cols;
+        const float* drow = depth_.data() + line;
         for (int c = 0; c < cols; ++c) {
           double f = 1.0;
-          if (drow[c] < 1.0f) {
-            const double z = 2.0 * drow[c] - 1.0;
+          const float depth = drow[c * refine_];
+          if (depth < 1.0f) {
+            const double z = 2.0 * depth - 1.0;
             const double dist = 2.0 * kFar * kNear / ((kFar + kNear) - z * (kFar - kNear));
             f = PatchFactor(lighting, origin + dist * (fwd + optics_.column_tan[c] * right));
           }
-          column_sum_[c] += w * f * row[c];
+          column_sum_[c] += w * f * row[c * refine_];
         }
       }
       for (int c = 0; c < cols; ++c)
@@ -619,6 +632,8 @@ class GlCamera final : public ViewCamera {
 
   std::unique_ptr<GlContext> context_;
   const GlApi& gl_;
+  int refine_ = 1;                     // framebuffer pixels per sample along each axis (odd)
+  int fb_columns_ = 0;                 // framebuffer width, columns x refine_
   std::vector<GLuint> fbos_;           // framebuffers of growing height
   std::vector<GLuint> renderbuffers_;  // colour and depth of each framebuffer
   std::vector<int> heights_;           // rows of each framebuffer
@@ -640,8 +655,8 @@ class GlCamera final : public ViewCamera {
 std::unique_ptr<LineCamera> MakeGlCamera(std::unique_ptr<GlContext> context, const GlApi& gl,
                                          const CameraParams& camera,
                                          const world::WorldParams& world,
-                                         const SceneAppearance& appearance) {
-  return std::make_unique<GlCamera>(std::move(context), gl, camera, world, appearance);
+                                         const SceneAppearance& appearance, int refine) {
+  return std::make_unique<GlCamera>(std::move(context), gl, camera, world, appearance, refine);
 }
 
 }  // namespace evoball::render

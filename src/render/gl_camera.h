@@ -91,17 +91,20 @@ class GlContext {
 
 /// A line camera drawing through an already made context and its GL functions (the context must
 /// offer GL 3.0 framebuffer objects and fixed-function vertex arrays). Throws RenderUnavailable
-/// when the GL set-up fails.
+/// when the GL set-up fails. refine (odd, >= 1) draws into a framebuffer refine times finer
+/// along each axis and reads each sample from the centre of its middle fine pixel: the same
+/// sample points, with the rasteriser's vertex grid (1/256 of a framebuffer pixel in llvmpipe)
+/// refine times finer; 1 for the camera itself, larger for a more exact reference in tests.
 std::unique_ptr<LineCamera> MakeGlCamera(std::unique_ptr<GlContext> context, const GlApi& gl,
                                          const CameraParams& camera,
                                          const world::WorldParams& world,
-                                         const SceneAppearance& appearance);
+                                         const SceneAppearance& appearance, int refine = 1);
 
 /// OSMesa: a camera with its own context ($EVOBALL_OSMESA_LIBRARY or libOSMesa.so.8); throws
-/// RenderUnavailable with what to install.
+/// RenderUnavailable with what to install. refine as for MakeGlCamera.
 std::unique_ptr<LineCamera> MakeOsMesaCamera(const CameraParams& camera,
                                              const world::WorldParams& world,
-                                             const SceneAppearance& appearance);
+                                             const SceneAppearance& appearance, int refine = 1);
 /// True when libOSMesa loads with every entry point; otherwise *why says what to install.
 bool OsMesaAvailable(std::string* why);
 

@@ -129,11 +129,12 @@ bool OsMesaAvailable(std::string* why) { return LoadOsMesa(why) != nullptr; }
 
 std::unique_ptr<LineCamera> MakeOsMesaCamera(const CameraParams& camera,
                                              const world::WorldParams& world,
-                                             const SceneAppearance& appearance) {
+                                             const SceneAppearance& appearance, int refine) {
   std::string why;
   const OsMesaApi* api = LoadOsMesa(&why);
   if (api == nullptr) throw RenderUnavailable(why);
-  return MakeGlCamera(std::make_unique<OsMesaGlContext>(*api), api->gl, camera, world, appearance);
+  return MakeGlCamera(std::make_unique<OsMesaGlContext>(*api), api->gl, camera, world, appearance,
+                      refine);
 }
 
 }  // namespace evoball::render

@@ -381,5 +381,16 @@ TEST(StatisticsTest, ExpandedBootstrapIsWiderThanPercentileAndStaysInTheDataRang
   EXPECT_EQ(single.hi, 4.0);
 }
 
+// Two values (a study cell where a metric applies to two trials): the widened level rounds to 1,
+// and the interval is the range of the bootstrap means, the two values themselves.
+TEST(StatisticsTest, ExpandedBootstrapOfTwoValuesIsTheirRange) {
+  const std::vector<double> two{120.0, 310.0};
+  Rng rng(5);
+  const Interval e = ExpandedBootstrapMeanCi(two, 2000, rng);
+  EXPECT_EQ(e.estimate, 215.0);
+  EXPECT_EQ(e.lo, 120.0);
+  EXPECT_EQ(e.hi, 310.0);
+}
+
 }  // namespace
 }  // namespace evoball

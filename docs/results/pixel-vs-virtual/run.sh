@@ -3,7 +3,8 @@
 # pixel-level controllers at the same GP budget (configs/ball_homing.yaml and
 # configs/pixel/ball_homing.yaml: population 30, 50 steady-state generations), the summary table,
 # the fitness-curve figure, and the two studies (fresh trials in lut, transfer to bullet with the
-# OSMesa camera and motion blur). Usage: EVOBALL=build/ci/src/cli/evoball run.sh [RUNS_DIR]
+# OSMesa camera and motion blur), then the monolithic push-to-goal studies. Usage:
+# EVOBALL=build/ci/src/cli/evoball run.sh [RUNS_DIR]
 set -euo pipefail
 E=${EVOBALL:-evoball}
 RUNS=${1:-runs/pixel-vs-virtual}
@@ -25,4 +26,22 @@ done
   --title "Ball homing on lut, 8 seeds each: best and mean fitness" -o "$HERE/homing_fitness.png"
 for side in pixel virtual; do
   nice "$E" study "configs/studies/${side}_homing.yaml" --out "$HERE/study-$side" --threads 2
+done
+# Monolithic push-to-goal: the two studies evolve their own eight runs each (a quarter of the
+# configs' budget: gp.generations 25), then test them on fresh trials in lut and in bullet.
+for side in pixel virtual; do
+  nice "$E" study "configs/studies/${side}_push_to_goal.yaml" --out "$RUNS/ptg-$side" --threads 2
+done
+/usr/bin/python3 "$HERE/summarise_push.py" "$RUNS/ptg-pixel" "$RUNS/ptg-virtual" > "$HERE/push_runs.md"
+/usr/bin/python3 tools/plot_run.py fitness \
+  --group "virtual sensors (Lee):$(ls -d "$RUNS"/ptg-virtual/runs/virtual/s? | paste -sd,)" \
+  --group "pixel-level:$(ls -d "$RUNS"/ptg-pixel/runs/pixel/s? | paste -sd,)" --max 500 \
+  --title "Monolithic push-to-goal on lut, 8 seeds each: best and mean fitness" \
+  -o "$HERE/push_to_goal_fitness.png"
+for side in pixel virtual; do
+  mkdir -p "$HERE/study-ptg-$side"
+  cp "$RUNS/ptg-$side"/{summary.md,summary.json,cells.csv,trials.csv} "$HERE/study-ptg-$side/"
+  for s in 1 2 3 4 5 6 7 8; do
+    cp "$RUNS/ptg-$side/runs/$side/s$s/best.sexpr" "$HERE/controllers/ptg-$side-s$s.sexpr"
+  done
 done
