@@ -95,16 +95,17 @@ int Diff(std::uint8_t a, std::uint8_t b) {
 constexpr int kRefine = 15;
 
 // Judges the pixels of a ray-cast frame beyond 8 grey levels from OSMesa against OSMesa drawn
-// on a grid kRefine times finer, and the ray caster's samples shifted by that grid's bound.
+// on a grid kRefine times finer, and the ray caster's samples shifted by that grid's bound from
+// where the camera under test has them (base: its sample shift, zero for the camera itself).
 class Referee {
  public:
-  Referee(CameraParams params, const world::WorldParams& world) {
+  Referee(CameraParams params, const world::WorldParams& world, const Vec2& base = Vec2(0.0, 0.0)) {
     params.gl = GlBackend::kOsMesa;
     refined_ = MakeOsMesaCamera(params, world, SceneAppearance{}, kRefine);
     params.gl = GlBackend::kRaycast;
     const double e = 1.0 / (512.0 * kRefine);
     for (const Vec2& d : {Vec2(e, 0.0), Vec2(-e, 0.0), Vec2(0.0, e), Vec2(0.0, -e)})
-      shifted_.push_back(MakeRaycastCamera(params, world, SceneAppearance{}, d));
+      shifted_.push_back(MakeRaycastCamera(params, world, SceneAppearance{}, base + d));
   }
 
   // Tallies frame ray (of pose p, stream seed) against reference; returns the pixels that stay

@@ -45,3 +45,7 @@ for side in pixel virtual; do
     cp "$RUNS/ptg-$side/runs/$side/s$s/best.sexpr" "$HERE/controllers/ptg-$side-s$s.sexpr"
   done
 done
+# the virtual-sensor controllers in bullet on the sensor tables they were evolved on
+nice "$E" study configs/studies/virtual_push_to_goal_tables.yaml --out "$RUNS/ptg-virtual-tables" --threads 2
+mkdir -p "$HERE/study-ptg-virtual-tables"
+cp "$RUNS/ptg-virtual-tables"/{summary.md,summary.json,cells.csv,trials.csv} "$HERE/study-ptg-virtual-tables/"

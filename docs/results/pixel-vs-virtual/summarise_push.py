@@ -50,9 +50,8 @@ def main():
     print("|---|---|---|---|---|---|---|---|")
     groups = {}
     for study in a.studies:
-        for folder in sorted(glob.glob(os.path.join(study, "runs", "*", "s*")), key=seed_of):
-            if not os.path.isdir(folder):
-                continue
+        folders = [f for f in glob.glob(os.path.join(study, "runs", "*", "s*")) if os.path.isdir(f)]
+        for folder in sorted(folders, key=seed_of):
             name = os.path.basename(os.path.dirname(folder))
             r = run_row(folder, a.reach)
             groups.setdefault(name, []).append(r)
