@@ -121,12 +121,15 @@ TEST(ReplayCliTest, ReportOfARunAndOfAStudy) {
   EXPECT_NE(run.find("best_trials.csv"), std::string::npos);
   EXPECT_EQ(PageData(run)["tracks"][0]["trials"].size(), 8u);
 
-  r = RunEvoball({"report", "docs/results/transfer-homing", "--html", dir / "study.html"},
+  // A shipped study folder (evoball study's outputs, no trajectories): its tables and plots.
+  r = RunEvoball({"report", "docs/results/transfer-homing/study", "--html", dir / "study.html"},
                  dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("study report, 0 trajectories"), std::string::npos) << r.out;
   const std::string study = Slurp(dir / "study.html");
-  EXPECT_NE(study.find("<h2>controllers.csv</h2>"), std::string::npos);
-  EXPECT_NE(study.find("Sim2Real correlation"), std::string::npos);
+  EXPECT_NE(study.find("<h2>cells.csv</h2>"), std::string::npos);
+  EXPECT_NE(study.find("<h2>trials.csv</h2>"), std::string::npos);
+  EXPECT_NE(study.find("<h2>Dose-response and transfer plots</h2>"), std::string::npos);
 
   // A transfer folder with trajectories: the controller in both backends, the from side first.
   r = RunEvoball({"transfer", kController, "--config", kConfig, "--from", "lut", "--to", "bullet",
@@ -137,7 +140,10 @@ TEST(ReplayCliTest, ReportOfARunAndOfAStudy) {
                  dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("study report, 2 trajectories"), std::string::npos) << r.out;
-  const nlohmann::json d = PageData(Slurp(dir / "transfer.html"));
+  const std::string transfer = Slurp(dir / "transfer.html");
+  EXPECT_NE(transfer.find("<h2>controllers.csv</h2>"), std::string::npos);
+  EXPECT_NE(transfer.find("Sim2Real correlation"), std::string::npos);
+  const nlohmann::json d = PageData(transfer);
   ASSERT_EQ(d["tracks"].size(), 2u);
   EXPECT_EQ(d["tracks"][0]["backend"], "lut");
   EXPECT_EQ(d["tracks"][1]["backend"], "bullet");
