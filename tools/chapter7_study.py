@@ -9,7 +9,9 @@ Renders the default dataset with OSMesa (configs/datasets/default.yaml, camera.r
 then trains each virtual sensor under its shipped config (configs/sensors/*.yaml) and under one
 change at a time: 16 and 64 pixels instead of 32, EDGE1 switched (on where the shipped config
 has it off and off where it has it on), anomalous-image removal (detectors only), one terminal
-per pixel instead of the PIXEL function, and the generational loop instead of steady state.
+per pixel instead of the PIXEL function, and the generational loop instead of steady state;
+for the ball detector also the thesis's other findings: depth limit 12 against 8, EDGE2 beside
+EDGE1, no MAX/MIN terminals, and a cellular 10 x 1 grid.
 Every run scores its validation-chosen sensor on the `test` split (11,600 images no training or
 selection saw). The figure 7.1 run (population 1,500, tournament 2, no early stop) is capped at
 --open-generations generations.
@@ -34,15 +36,17 @@ DATASET_CONFIG = "configs/datasets/default.yaml"
 DATASET_SETS = ["camera.renderer=osmesa"]
 COMMON_SETS = ["baselines=false", "report_splits=[test]"]
 
+# key: (config, sensor name, detector, EDGE1 in the shipped config, supplementary conditions)
 SENSORS = {
-    "ball": ("configs/sensors/ball_detector.yaml", "ball_detector", True, False),
-    "goal": ("configs/sensors/goal_detector.yaml", "goal_detector", True, True),
-    "position": ("configs/sensors/ball_position.yaml", "ball_position", False, True),
+    "ball": ("configs/sensors/ball_detector.yaml", "ball_detector", True, False, True),
+    "goal": ("configs/sensors/goal_detector.yaml", "goal_detector", True, True, False),
+    "position": ("configs/sensors/ball_position.yaml", "ball_position", False, True, False),
 }
 
 
-def conditions(detector, edge1_shipped):
-    """(name, label, overrides) for one sensor; the first is the shipped config."""
+def conditions(detector, edge1_shipped, supplementary):
+    """(name, label, overrides) for one sensor; the first is the shipped config. The
+    supplementary ones (ball detector) test the thesis's other parameter findings."""
     c = [("shipped", "shipped config", [])]
     c.append(("pixels16", "16 pixels", ["language.pixels=16"]))
     c.append(("pixels64", "64 pixels", ["language.pixels=64"]))
@@ -54,10 +58,17 @@ def conditions(detector, edge1_shipped):
         c.append(("remove_anomalous", "anomalous images removed", ["remove_anomalous=true"]))
     c.append(("pixel_terminals", "pixel terminals", ["language.pixel_terminals=true"]))
     c.append(("generational", "generational", ["gp.loop=generational"]))
+    if supplementary:
+        c.append(("depth12", "depth limit 12", ["gp.max_depth_crossover=12"]))
+        c.append(("edge1_edge2", "EDGE1 and EDGE2",
+                  ["language.with_edge1=true", "language.with_edge2=true"]))
+        c.append(("no_minmax", "no MAX/MIN", ["language.with_minmax=false"]))
+        c.append(("cellular", "cellular 10 x 1",
+                  ["gp.cellular.enabled=true", "gp.cellular.width=10", "gp.cellular.height=1"]))
     return c
 
 
-def comparisons(detector, edge1_shipped):
+def comparisons(detector, edge1_shipped, supplementary):
     """(thesis finding, condition A, condition B, thesis says) rows, A against B."""
     edge = ("shipped", "edge1_off") if edge1_shipped else ("edge1_on", "shipped")
     rows = [
@@ -72,6 +83,15 @@ def comparisons(detector, edge1_shipped):
                  "PIXEL significantly better (training the same)"))
     rows.append(("steady state against generational", "shipped", "generational",
                  "steady state significantly better"))
+    if supplementary:
+        rows.append(("depth limit 12 against 8", "depth12", "shipped",
+                     "no significant increase beyond 8"))
+        rows.append(("EDGE1 and EDGE2 against EDGE1 alone", "edge1_edge2", "edge1_on",
+                     "no significant improvement"))
+        rows.append(("MAX/MIN against none (table 7.1)", "shipped", "no_minmax",
+                     "0.92-0.97 against 0.81-0.85 (ball and background images only)"))
+        rows.append(("cellular 10 x 1 against one population", "cellular", "shipped",
+                     "no significant increase"))
     return rows
 
 
@@ -158,14 +178,14 @@ def verdict(diff, p):
 def tables(results, seeds, sensors):
     out = []
     for key in sensors:
-        config, name, detector, edge1 = SENSORS[key]
+        config, name, detector, edge1, extra = SENSORS[key]
         metric = "proportion correct" if detector else "rank correlation |r|"
         out.append(f"### {name} ({config}), {len(seeds)} seeds, test split ({metric})\n")
         out.append("| condition | test, mean +- s.e. | test min-max | validation (chosen) "
                    "| thesis measure: last population's best on validation | training "
                    "(chosen) | generations run (median) |")
         out.append("|---|---|---|---|---|---|---|")
-        for cond, label, _ in conditions(detector, edge1):
+        for cond, label, _ in conditions(detector, edge1, extra):
             rs = [results[(key, cond, s)] for s in seeds]
             t = [r["test"] for r in rs]
             v = [r["validation_chosen"] for r in rs]
@@ -180,8 +200,8 @@ def tables(results, seeds, sensors):
         out.append("| thesis finding | A | B | test mean A - B | Student p | Welch p | here "
                    "(p < 0.05, Student) | thesis |")
         out.append("|---|---|---|---|---|---|---|---|")
-        labels = {c: l for c, l, _ in conditions(detector, edge1)}
-        for finding, a, b, thesis in comparisons(detector, edge1):
+        labels = {c: l for c, l, _ in conditions(detector, edge1, extra)}
+        for finding, a, b, thesis in comparisons(detector, edge1, extra):
             ta = [results[(key, a, s)]["test"] for s in seeds]
             tb = [results[(key, b, s)]["test"] for s in seeds]
             diff = mean_se(ta)[0] - mean_se(tb)[0]
@@ -267,8 +287,8 @@ def main():
     seeds = list(range(1, a.seeds + 1))
     results = {}
     for key in sensors:
-        config, name, detector, edge1 = SENSORS[key]
-        for cond, _, sets in conditions(detector, edge1):
+        config, name, detector, edge1, extra = SENSORS[key]
+        for cond, _, sets in conditions(detector, edge1, extra):
             for s in seeds:
                 out = os.path.join(a.work, key, cond, f"s{s}")
                 results[(key, cond, s)] = train(runner, dataset, config, name, out, s, sets,
