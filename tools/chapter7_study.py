@@ -143,6 +143,8 @@ def train(runner, dataset, config, name, out, seed, sets, threads):
         "train_last_best": float(history[-1]["train_best"]),
         "train_images": r["train_images"],
         "anomalous_flagged": len(r.get("anomalous", {}).get("images", [])),
+        "by_category": {c: v["accuracy"] for c, v in test.get("by_category", {}).items()},
+        "category_images": {c: v["images"] for c, v in test.get("by_category", {}).items()},
     }
 
 
@@ -197,6 +199,17 @@ def tables(results, seeds, sensors):
                        f"| {mean_se(v)[0]:.4f} | {mean_se(vl)[0]:.4f} | {mean_se(tr)[0]:.4f} "
                        f"| {g[len(g) // 2]} |")
         out.append("")
+        if detector:
+            shipped = [results[(key, "shipped", s)] for s in seeds]
+            cats = list(shipped[0]["by_category"])
+            out.append("Shipped config, test accuracy by image category (mean over the seeds; "
+                       "images in the test split):\n")
+            out.append("| " + " | ".join(f"{c} ({shipped[0]['category_images'][c]})"
+                                         for c in cats) + " |")
+            out.append("|" + "---|" * len(cats))
+            out.append("| " + " | ".join(
+                f"{mean_se([r['by_category'][c] for r in shipped])[0]:.4f}" for c in cats) + " |")
+            out.append("")
         out.append("| thesis finding | A | B | test mean A - B | Student p | Welch p | here "
                    "(p < 0.05, Student) | thesis |")
         out.append("|---|---|---|---|---|---|---|---|")
