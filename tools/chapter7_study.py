@@ -215,6 +215,8 @@ def tables(results, seeds, sensors):
         out.append("|---|---|---|---|---|---|---|---|")
         labels = {c: l for c, l, _ in conditions(detector, edge1, extra)}
         for finding, a, b, thesis in comparisons(detector, edge1, extra):
+            if not detector:
+                thesis = f"not tested (the detectors: {thesis})"
             ta = [results[(key, a, s)]["test"] for s in seeds]
             tb = [results[(key, b, s)]["test"] for s in seeds]
             diff = mean_se(ta)[0] - mean_se(tb)[0]
