@@ -143,6 +143,7 @@ def train(runner, dataset, config, name, out, seed, sets, threads):
         "train_last_best": float(history[-1]["train_best"]),
         "train_images": r["train_images"],
         "anomalous_flagged": len(r.get("anomalous", {}).get("images", [])),
+        "anomalous_by_category": r.get("anomalous", {}).get("per_category", {}),
         "by_category": {c: v["accuracy"] for c, v in test.get("by_category", {}).items()},
         "category_images": {c: v["images"] for c, v in test.get("by_category", {}).items()},
     }
@@ -210,6 +211,13 @@ def tables(results, seeds, sensors):
             out.append("| " + " | ".join(
                 f"{mean_se([r['by_category'][c] for r in shipped])[0]:.4f}" for c in cats) + " |")
             out.append("")
+            flagged = [results[(key, "remove_anomalous", s)] for s in seeds]
+            counts = sorted(r["anomalous_flagged"] for r in flagged)
+            out.append(f"Anomalous training images (misclassified by >= 75% of the final "
+                       f"population, first run): {counts[0]}-{counts[-1]} of 1000 per seed "
+                       f"(median {counts[len(counts) // 2]}); over the {len(seeds)} seeds "
+                       + ", ".join(f"{c} {sum(r['anomalous_by_category'].get(c, 0) for r in flagged)}"
+                                   for c in cats) + ".\n")
         out.append("| thesis finding | A | B | test mean A - B | Student p | Welch p | here "
                    "(p < 0.05, Student) | thesis |")
         out.append("|---|---|---|---|---|---|---|---|")
