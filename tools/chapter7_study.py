@@ -330,7 +330,7 @@ def main():
         best_v = max(rows, key=lambda x: float(x["validation"]))
         last = rows[-1]
         text += (f"### Figure 7.1: open-ended run (ball detector, seed 1, population 1,500, "
-                 f"tournament 2, patience 0, {a.open_generations} generations)\n\n"
+                 f"tournament 2, patience 0, {last['generation']} generations)\n\n"
                  f"| measure | value |\n|---|---|\n"
                  f"| training, best of generation 0 / last | {float(rows[0]['train_best']):.4f}"
                  f" / {float(last['train_best']):.4f} |\n"
