@@ -245,7 +245,7 @@ def tables(results, seeds, sensors):
 
 def open_ended(runner, dataset, work, results_dir, generations, threads):
     config, name = SENSORS["ball"][0], SENSORS["ball"][1]
-    out = os.path.join(work, "open_ended")
+    out = os.path.join(work, f"open_ended_g{generations}")
     sets = ["patience=0", "gp.population=1500", "gp.tournament=2",
             f"gp.generations={generations}"]
     r = train(runner, dataset, config, name, out, 1, sets, threads)
