@@ -3,7 +3,7 @@
 
   tools/chapter7_study.py [--evoball PATH] [--work runs/chapter7] \
       [--results docs/results/chapter7-sensors] [--seeds 10] [--sensors ball,goal,position] \
-      [--open-generations 10000] [--no-open]
+      [--open-generations 2000] [--no-open]
 
 Renders the default dataset with OSMesa (configs/datasets/default.yaml, camera.renderer=osmesa),
 then trains each virtual sensor under its shipped config (configs/sensors/*.yaml) and under one
@@ -287,7 +287,7 @@ def main():
     ap.add_argument("--results", default="docs/results/chapter7-sensors")
     ap.add_argument("--seeds", type=int, default=10, help="seeds 1..N per condition")
     ap.add_argument("--sensors", default="ball,goal,position")
-    ap.add_argument("--open-generations", type=int, default=10000)
+    ap.add_argument("--open-generations", type=int, default=2000)
     ap.add_argument("--no-open", action="store_true", help="skip the figure 7.1 run")
     ap.add_argument("--threads", type=int, default=1)
     a = ap.parse_args()
