@@ -94,9 +94,11 @@ RunSession::~RunSession() = default;
 
 std::optional<double> RunSession::TargetFitness() const {
   const double max = experiment_->MaxFitness();
-  if (!run_.stop_at_max_fitness || !(max < std::numeric_limits<double>::infinity()))
-    return std::nullopt;
-  return max;
+  std::optional<double> target;
+  if (run_.stop_at_max_fitness && max < std::numeric_limits<double>::infinity()) target = max;
+  if (run_.stop_at_fitness > 0.0 && (!target || run_.stop_at_fitness < *target))
+    target = run_.stop_at_fitness;
+  return target;
 }
 
 void RunSession::Begin(int threads) {

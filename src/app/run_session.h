@@ -88,8 +88,9 @@ class RunSession {
   bool resuming() const { return !options_.resume.empty(); }
   /// The saved checkpoint.state text (owner, resuming only).
   const std::string& checkpoint_text() const { return checkpoint_text_; }
-  /// The fitness at which the run stops: the experiment's maximum when stop_at_max_fitness and
-  /// the maximum is finite; none otherwise (an unbounded task never stops early).
+  /// The fitness at which the run stops: the lower of the experiment's maximum (when
+  /// stop_at_max_fitness and the maximum is finite) and stop_at_fitness (when > 0); none when
+  /// neither applies (an unbounded task without stop_at_fitness never stops early).
   std::optional<double> TargetFitness() const;
 
   /// Owner: creates (new run) or continues (resume) the folder and records provenance

@@ -19,6 +19,8 @@ struct RunConfig {
   int checkpoint_every = 1;         ///< `checkpoint_every`: generations between checkpoints, >= 1
   bool stop_at_max_fitness = true;  ///< `stop_at_max_fitness`: stop once the best fitness is
                                     ///< the experiment's maximum (e.g. 64/64 hits)
+  double stop_at_fitness = 0.0;     ///< `stop_at_fitness`: stop once the best fitness reaches
+                                    ///< this value (0: off), in the task's fitness units
 };
 
 /// The run-level fields of the root mapping (config/archive.h).
@@ -27,6 +29,7 @@ void Serialize(Archive* a, RunConfig* c) {
   a->Field("seed", &c->seed);
   a->Field("checkpoint_every", &c->checkpoint_every, Check::AtLeast(1).With("(generations)"));
   a->Field("stop_at_max_fitness", &c->stop_at_max_fitness);
+  a->Field("stop_at_fitness", &c->stop_at_fitness, Check::NonNegative().With("(0: off)"));
 }
 
 /// Reads the run-level keys from the root mapping (marks them read; validates ranges with

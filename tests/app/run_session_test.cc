@@ -210,5 +210,34 @@ TEST(RunSessionTest, UnboundedMaximumNeverBecomesATarget) {
   EXPECT_FALSE(off.TargetFitness().has_value());
 }
 
+TEST(RunSessionTest, StopAtFitnessIsTheLowerTarget) {
+  io::TestDir dir;
+  RunSession lower(NewRun(kMultiplexer, dir / "a", {"stop_at_fitness=40"}), true);
+  ASSERT_TRUE(lower.TargetFitness().has_value());
+  EXPECT_EQ(*lower.TargetFitness(), 40.0);
+  RunSession above(NewRun(kMultiplexer, dir / "b", {"stop_at_fitness=100"}), true);
+  EXPECT_EQ(above.TargetFitness().value_or(0.0), 64.0) << "the maximum is lower";
+  RunSession alone(
+      NewRun(kMultiplexer, dir / "c", {"stop_at_max_fitness=false", "stop_at_fitness=40"}), true);
+  EXPECT_EQ(alone.TargetFitness().value_or(0.0), 40.0);
+}
+
+// a run with stop_at_fitness ends (finished, not interrupted) at the first generation whose best
+// reaches it.
+TEST(RunSessionTest, LocalEvolutionStopsAtTheFitnessTarget) {
+  io::TestDir dir;
+  RunSession session(NewRun(kMultiplexer, dir / "run",
+                            {"gp.population=100", "gp.generations=30", "stop_at_max_fitness=false",
+                             "stop_at_fitness=40"}),
+                     true);
+  const LocalRun run = RunLocalEvolution(session, 1, {});
+  EXPECT_FALSE(run.interrupted);
+  ASSERT_FALSE(run.stats.empty());
+  EXPECT_LT(run.generation, 30);
+  EXPECT_GE(run.stats.back().best, 40.0);
+  for (std::size_t g = 0; g + 1 < run.stats.size(); ++g) EXPECT_LT(run.stats[g].best, 40.0) << g;
+  EXPECT_NE(io::ReadFile(dir / "run/provenance.json").find("\"finished\""), std::string::npos);
+}
+
 }  // namespace
 }  // namespace evoball::app

@@ -15,13 +15,16 @@ TEST(RunConfigTest, DefaultsAndValues) {
   EXPECT_EQ(d.seed, 1u);
   EXPECT_EQ(d.checkpoint_every, 1);
   EXPECT_TRUE(d.stop_at_max_fitness);
-  auto r = ConfigReader::FromString("seed: 42\ncheckpoint_every: 5\nstop_at_max_fitness: false\n",
-                                    "t.yaml");
+  EXPECT_EQ(d.stop_at_fitness, 0.0);
+  auto r = ConfigReader::FromString(
+      "seed: 42\ncheckpoint_every: 5\nstop_at_max_fitness: false\nstop_at_fitness: 100\n",
+      "t.yaml");
   const RunConfig c = ReadRunConfig(r);
   r.Finish();
   EXPECT_EQ(c.seed, 42u);
   EXPECT_EQ(c.checkpoint_every, 5);
   EXPECT_FALSE(c.stop_at_max_fitness);
+  EXPECT_EQ(c.stop_at_fitness, 100.0);
 }
 
 TEST(RunConfigTest, BadValuesNameFileLineAndKey) {
@@ -38,6 +41,8 @@ TEST(RunConfigTest, BadValuesNameFileLineAndKey) {
   EXPECT_THROW(ReadRunConfig(negative), InputError);
   auto text = ConfigReader::FromString("stop_at_max_fitness: maybe\n", "t.yaml");
   EXPECT_THROW(ReadRunConfig(text), InputError);
+  auto below = ConfigReader::FromString("stop_at_fitness: -1\n", "t.yaml");
+  EXPECT_THROW(ReadRunConfig(below), InputError);
 }
 
 TEST(RunConfigTest, ResolutionAppliesSetsThenSeedAndAlwaysRecordsASeed) {
