@@ -1,0 +1,125 @@
+#!/usr/bin/env python3
+"""Table 8.2 from a study folder of configs/studies/spiralling_table_8_2.yaml: per controller and
+backend the spins per ball revolution and the control steps per ball revolution (mean +- sd over
+the long trials), the revolutions the trials reached, and the thesis's Z-test of lut against
+bullet (two-sample, z = (m_bullet - m_lut) / sqrt(s_lut^2 / n_lut + s_bullet^2 / n_bullet),
+two-sided normal p), for each controller and for the trials of the spirallers pooled.
+
+A spiraller is a controller that visits all sectors within T in at least half of its `check`
+trials (the shipped success criterion, docs/experiments.md). A long trial counts when it
+reached at least --min-revolutions ball revolutions (default 1; the thesis timed 10).
+
+    tools/spiral_table82.py runs/spiralling_table_8_2 -o table82.md
+"""
+
+import argparse
+import csv
+import math
+import os
+from collections import defaultdict
+
+
+def mean_sd(xs):
+    n = len(xs)
+    if n == 0:
+        return float("nan"), float("nan")
+    m = sum(xs) / n
+    sd = math.sqrt(sum((x - m) ** 2 for x in xs) / (n - 1)) if n > 1 else float("nan")
+    return m, sd
+
+
+def z_test(a, b):
+    (ma, sa), (mb, sb) = mean_sd(a), mean_sd(b)
+    if len(a) < 2 or len(b) < 2:
+        return float("nan"), float("nan")
+    se = math.sqrt(sa * sa / len(a) + sb * sb / len(b))
+    if se == 0:
+        return float("nan"), float("nan")
+    z = (mb - ma) / se
+    return z, math.erfc(abs(z) / math.sqrt(2))
+
+
+def short(name):
+    return os.path.basename(os.path.dirname(name)) + "/" + os.path.basename(name) if (
+        name.endswith("best.sexpr")) else os.path.basename(name)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("study", help="the study folder")
+    ap.add_argument("--min-revolutions", type=float, default=1.0)
+    ap.add_argument("-o", "--out", help="also write the tables here")
+    args = ap.parse_args()
+    rows = list(csv.DictReader(open(os.path.join(args.study, "trials.csv"))))
+    check = defaultdict(lambda: [0, 0])
+    data = defaultdict(lambda: defaultdict(list))  # (controller, condition) -> metric -> values
+    for r in rows:
+        c = r["controller"]
+        if r["condition"] == "check":
+            check[c][0] += float(r["success"]) == 1.0
+            check[c][1] += 1
+            continue
+        d = data[(c, r["condition"])]
+        d["revolutions"].append(float(r["ball_revolutions"]))
+        d["steps"].append(float(r["steps"]))
+        if float(r["ball_revolutions"]) >= args.min_revolutions:
+            d["spins_per_revolution"].append(float(r["spins_per_revolution"]))
+            d["steps_per_revolution"].append(float(r["steps_per_revolution"]))
+    controllers = sorted(check)
+    spirallers = [c for c in controllers if 2 * check[c][0] >= check[c][1]]
+
+    def fmt(xs, digits=1):
+        m, sd = mean_sd(xs)
+        return "-" if not xs else f"{m:.{digits}f} ± {sd:.{digits}f}" if len(xs) > 1 else (
+            f"{m:.{digits}f}")
+
+    out = ["| controller | spiraller (check: all sectors in 200 steps) | backend | trials "
+           f"(>= {args.min_revolutions:g} rev / all) | steps run, median | ball revolutions, "
+           "median (min-max) | spins per revolution | steps per revolution |",
+           "|---|---|---|---|---|---|---|---|"]
+    for c in controllers:
+        for cond in ("lut", "bullet"):
+            d = data[(c, cond)]
+            revs = sorted(d["revolutions"])
+            steps = sorted(d["steps"])
+            out.append(
+                f"| `{short(c)}` | {'yes' if c in spirallers else 'no'} ({check[c][0]}/"
+                f"{check[c][1]}) | {cond} | {len(d['spins_per_revolution'])}/{len(revs)} | "
+                f"{steps[len(steps) // 2]:.0f} | {revs[len(revs) // 2]:.1f} "
+                f"({revs[0]:.1f}-{revs[-1]:.1f}) | {fmt(d['spins_per_revolution'])} | "
+                f"{fmt(d['steps_per_revolution'], 0)} |")
+    out += ["", "Z-test, bullet against lut (two-sided):", "",
+            "| controller | spins per revolution: z, p | steps per revolution: z, p |",
+            "|---|---|---|"]
+    pooled = defaultdict(lambda: defaultdict(list))
+    for c in controllers:
+        cells = []
+        for metric in ("spins_per_revolution", "steps_per_revolution"):
+            a, b = data[(c, "lut")][metric], data[(c, "bullet")][metric]
+            if c in spirallers:
+                pooled["lut"][metric] += a
+                pooled["bullet"][metric] += b
+            z, p = z_test(a, b)
+            cells.append("-" if math.isnan(z) else f"{z:.2f}, {p:.2g}")
+        out.append(f"| `{short(c)}` | {cells[0]} | {cells[1]} |")
+    cells = []
+    for metric in ("spins_per_revolution", "steps_per_revolution"):
+        z, p = z_test(pooled["lut"][metric], pooled["bullet"][metric])
+        cells.append("-" if math.isnan(z) else f"{z:.2f}, {p:.2g}")
+    out.append(f"| spirallers pooled ({len(spirallers)}) | {cells[0]} | {cells[1]} |")
+    out += ["", "The spirallers pooled (trials with at least "
+            f"{args.min_revolutions:g} revolution), beside the thesis's table 8.2:", "",
+            "| | lut | bullet | thesis: in simulation | thesis: in reality |", "|---|---|---|---|---|",
+            f"| spins per ball revolution | {fmt(pooled['lut']['spins_per_revolution'])} | "
+            f"{fmt(pooled['bullet']['spins_per_revolution'])} | 19 | 10 ± 1 |",
+            f"| time steps per ball revolution | {fmt(pooled['lut']['steps_per_revolution'], 0)} | "
+            f"{fmt(pooled['bullet']['steps_per_revolution'], 0)} | 326 | 230 ± 40 |"]
+    text = "\n".join(out) + "\n"
+    print(text)
+    if args.out:
+        with open(args.out, "w") as f:
+            f.write(text)
+
+
+if __name__ == "__main__":
+    main()
