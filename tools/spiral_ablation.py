@@ -8,8 +8,8 @@ one evolve block named after the GP setting, seeds 1-8), all `thesis` studies fi
 --resume when the folder holds an unfinished study), then reads every run's stats.csv and the
 study's held-out trials.csv:
 
-- first spiraller: the first generation whose best individual has a training fitness of at
-  least 100 (= 0.5 T with T = 200: a trial scores >= 100 exactly when it visits every sector
+- first spiraller: the first generation after which the evolution's best so far (the `best`
+  of log.txt's progress lines) has a training fitness of at least 100 (= 0.5 T with T = 200: a trial scores >= 100 exactly when it visits every sector
   within T, so a mean of 100 over the six training trials is all sectors on average; the
   thesis's "average best of run fitness corresponds to approximately visiting all the sectors");
   evaluations to it = the cumulative `evaluations` of stats.csv up to and including that
@@ -30,6 +30,8 @@ import csv
 import glob
 import json
 import os
+import shutil
+import re
 import subprocess
 import sys
 
@@ -54,7 +56,15 @@ def run_study(evoball, study, out, threads):
 
 def first_spiraller(stats_path, budget_generations):
     """(evaluations to the first generation with best >= THRESHOLD, True) or (budget, False),
-    and the best training fitness within THESIS_EVALUATIONS and within the budget."""
+    the best training fitness within THESIS_EVALUATIONS and within the budget, and the
+    evaluations the run made within the budget (its last generation if it stopped earlier)."""
+    best_ever = {}  # generation -> the evolution's best so far (log.txt; stats.csv has the
+    # population's best, which misses an individual replaced within its generation)
+    with open(os.path.join(os.path.dirname(stats_path), "log.txt")) as f:
+        for line in f:
+            m = re.search(r" gen (\d+)/\d+  best (\S+) ", line)
+            if m:
+                best_ever[int(m.group(1))] = float(m.group(2))
     total, best, best_thesis, found = 0, 0.0, None, None
     with open(stats_path) as f:
         for row in csv.DictReader(f):
@@ -63,13 +73,13 @@ def first_spiraller(stats_path, budget_generations):
                 break
             total += int(row["evaluations"])
             if best_thesis is None and total > THESIS_EVALUATIONS:
-                best_thesis = best if g > 0 else float(row["best"])
-            best = max(best, float(row["best"]))
+                best_thesis = best if g > 0 else best_ever[g]
+            best = max(best, best_ever[g])
             if found is None and best >= THRESHOLD:
                 found = total
     if best_thesis is None:
         best_thesis = best
-    return (found, True) if found is not None else (total, False), best_thesis, best
+    return (found, True) if found is not None else (total, False), best_thesis, best, total
 
 
 def km_median(times, events):
@@ -118,6 +128,25 @@ def held_out(study_dir):
     return counts
 
 
+KEEP = ("summary.md", "summary.json", "cells.csv", "trials.csv")
+KEEP_RUN = ("best.sexpr", "stats.csv")
+
+
+def export_study(study_dir, dest):
+    """Copies a study folder into dest without its bulky files: the summaries, trials.csv, the
+    resolved configs and of every evolve run its best.sexpr and stats.csv."""
+    for root, _, files in os.walk(study_dir):
+        rel = os.path.relpath(root, study_dir)
+        if rel.split(os.sep)[0] == "cells":
+            continue
+        for name in files:
+            keep = (rel == "." and name in KEEP) or rel.split(os.sep)[0] == "configs" or (
+                rel.split(os.sep)[0] == "runs" and name in KEEP_RUN)
+            if keep:
+                os.makedirs(os.path.join(dest, rel), exist_ok=True)
+                shutil.copyfile(os.path.join(root, name), os.path.join(dest, rel, name))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", required=True, help="folder of the studies (one per arm)")
@@ -127,6 +156,7 @@ def main():
     ap.add_argument("--arms", default=",".join(ARMS), help="comma-separated subset, in order")
     ap.add_argument("--settings", default="thesis,shipped", help="GP settings, in run order")
     ap.add_argument("--no-run", action="store_true", help="only tabulate finished studies")
+    ap.add_argument("--export", help="copy the tables, figure and light study files here")
     args = ap.parse_args()
     arms = args.arms.split(",")
     os.makedirs(args.out, exist_ok=True)
@@ -148,9 +178,10 @@ def main():
                                                        "stats.csv")),
                                 key=lambda p: int(p.split(os.sep)[-2][1:])):
                 seed = int(stats.split(os.sep)[-2][1:])
-                (evals, event), best_thesis, best = first_spiraller(stats, budget)
+                (evals, event), best_thesis, best, total = first_spiraller(stats, budget)
                 ok, n = ho.get(f"runs/{setting}/s{seed}/best.sexpr", (0, 0))
                 rows.append({"arm": arm, "setting": setting, "seed": seed, "evaluations": evals,
+                             "budget_evaluations": total,
                              "spiraller": int(event), "best_at_2000": round(best_thesis, 2),
                              "best_in_budget": round(best, 2), "held_out_all_sectors": ok,
                              "held_out_trials": n, "passes": int(n > 0 and 2 * ok >= n)})
@@ -159,7 +190,8 @@ def main():
         w.writeheader()
         w.writerows(rows)
 
-    lines = ["| arm | GP setting | budget (evaluations, max over seeds) | runs with a spiraller | "
+    lines = ["| arm | GP setting | evaluations of the longest run (budget: thesis 100, shipped 5 "
+             "generations) | runs with a spiraller | "
              "censored | evaluations to the first spiraller, per seed | Kaplan-Meier median | "
              "best training fitness within 2,000 evaluations / within the budget, median | "
              "best-of-runs passing held out (>= 30/60) | held-out trials with all sectors, per "
@@ -173,8 +205,7 @@ def main():
             times = [x["evaluations"] for x in r]
             events = [bool(x["spiraller"]) for x in r]
             med = km_median(times, events)
-            budget = max(x["evaluations"] for x in r if not x["spiraller"]) if not all(
-                events) else max(times)
+            budget = max(x["budget_evaluations"] for x in r)
             per_seed = ", ".join(f"{x['evaluations']:,}" + ("" if x["spiraller"] else "+")
                                  for x in r)
             lines.append(
@@ -216,6 +247,15 @@ def main():
         ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(os.path.join(args.out, "first_spiraller.png"), dpi=110)
+    if args.export:
+        os.makedirs(args.export, exist_ok=True)
+        for name in ("summary.md", "first_spiraller.csv", "first_spiraller.png"):
+            shutil.copyfile(os.path.join(args.out, name), os.path.join(args.export, name))
+        for arm in arms:
+            for setting in settings:
+                study_dir = os.path.join(args.out, f"{arm}_{setting}")
+                if os.path.exists(os.path.join(study_dir, "summary.json")):
+                    export_study(study_dir, os.path.join(args.export, f"{arm}_{setting}"))
 
 
 if __name__ == "__main__":

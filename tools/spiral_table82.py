@@ -7,7 +7,8 @@ two-sided normal p), for each controller and for the trials of the spirallers po
 
 A spiraller is a controller that visits all sectors within T in at least half of its `check`
 trials (the shipped success criterion, docs/experiments.md). A long trial counts when it
-reached at least --min-revolutions ball revolutions (default 1; the thesis timed 10).
+reached at least --min-revolutions ball revolutions (default 10, the revolutions the thesis
+timed).
 
     tools/spiral_table82.py runs/spiralling_table_8_2 -o table82.md
 """
@@ -16,6 +17,7 @@ import argparse
 import csv
 import math
 import os
+import shutil
 from collections import defaultdict
 
 
@@ -44,11 +46,32 @@ def short(name):
         name.endswith("best.sexpr")) else os.path.basename(name)
 
 
+KEEP = ("summary.md", "summary.json", "cells.csv", "trials.csv")
+KEEP_RUN = ("best.sexpr", "stats.csv")
+
+
+def export_study(study_dir, dest):
+    """Copies a study folder into dest without its bulky files: the summaries, trials.csv, the
+    resolved configs and of every evolve run its best.sexpr and stats.csv."""
+    for root, _, files in os.walk(study_dir):
+        rel = os.path.relpath(root, study_dir)
+        if rel.split(os.sep)[0] == "cells":
+            continue
+        for name in files:
+            keep = (rel == "." and name in KEEP) or rel.split(os.sep)[0] == "configs" or (
+                rel.split(os.sep)[0] == "runs" and name in KEEP_RUN)
+            if keep:
+                os.makedirs(os.path.join(dest, rel), exist_ok=True)
+                shutil.copyfile(os.path.join(root, name), os.path.join(dest, rel, name))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("study", help="the study folder")
-    ap.add_argument("--min-revolutions", type=float, default=1.0)
+    ap.add_argument("--min-revolutions", type=float, default=10.0)
     ap.add_argument("-o", "--out", help="also write the tables here")
+    ap.add_argument("--figure", help="write the table as a bar chart (PNG) here")
+    ap.add_argument("--export", help="copy the light study files (and the controllers) here")
     args = ap.parse_args()
     rows = list(csv.DictReader(open(os.path.join(args.study, "trials.csv"))))
     check = defaultdict(lambda: [0, 0])
@@ -119,6 +142,41 @@ def main():
     if args.out:
         with open(args.out, "w") as f:
             f.write(text)
+    if args.figure:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, axes = plt.subplots(1, 2, figsize=(10, 3.8))
+        names = [short(c) for c in spirallers] + ["thesis"]
+        for ax, metric, thesis, label in (
+                (axes[0], "spins_per_revolution", (19, 10, 1), "spins per ball revolution"),
+                (axes[1], "steps_per_revolution", (326, 230, 40), "control steps per revolution")):
+            for k, cond in enumerate(("lut", "bullet")):
+                ms = [mean_sd(data[(c, cond)][metric]) for c in spirallers]
+                xs = [i + (k - 0.5) * 0.36 for i in range(len(spirallers))]
+                ax.bar(xs, [m for m, _ in ms], 0.36, yerr=[0 if math.isnan(sd) else sd
+                                                           for _, sd in ms],
+                       label=cond if k == 0 else "bullet", color=("C0", "C1")[k], capsize=3)
+            i = len(spirallers)
+            ax.bar([i - 0.18], [thesis[0]], 0.36, color="C0", hatch="//", alpha=0.6,
+                   label="thesis: simulation")
+            ax.bar([i + 0.18], [thesis[1]], 0.36, yerr=[thesis[2]], color="C1", hatch="//",
+                   alpha=0.6, capsize=3, label="thesis: reality")
+            ax.set_xticks(range(len(names)))
+            ax.set_xticklabels(names, fontsize=8)
+            ax.set_ylabel(label)
+        axes[0].legend(fontsize=7)
+        fig.suptitle(f"table 8.2: trials with >= {args.min_revolutions:g} revolutions, mean +- sd")
+        fig.tight_layout()
+        fig.savefig(args.figure, dpi=110)
+    if args.export:
+        export_study(args.study, os.path.join(args.export, "study"))
+        os.makedirs(os.path.join(args.export, "controllers"), exist_ok=True)
+        for c in controllers:
+            path = os.path.join(args.study, c) if c.startswith("runs/") else c
+            name = (c.replace("runs/", "").replace("/best.sexpr", ".sexpr").replace("/", "-")
+                    if c.startswith("runs/") else os.path.basename(c))
+            shutil.copyfile(path, os.path.join(args.export, "controllers", name))
 
 
 if __name__ == "__main__":
