@@ -22,6 +22,7 @@
 #include "tasks/fitness.h"
 #include "tasks/hierarchy.h"
 #include "tasks/robot_experiment.h"
+#include "tasks/transfer.h"
 
 namespace evoball::app {
 namespace {
@@ -29,8 +30,9 @@ namespace {
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 
 // the value of one metric of a trial.
-double MetricValue(const std::string& name, tasks::Task task, const tasks::TrialRecord& r,
-                   const tasks::BehaviourMetrics& b) {
+double MetricValue(const std::string& name, const tasks::RobotTaskConfig& config,
+                   const tasks::TrialRecord& r, const tasks::BehaviourMetrics& b) {
+  const tasks::Task task = config.kind.task;
   if (name == "fitness") return r.outcome.fitness;
   if (name == "success") return tasks::Succeeded(task, r.outcome) ? 1.0 : 0.0;
   if (name == "steps") return b.steps;
@@ -44,6 +46,9 @@ double MetricValue(const std::string& name, tasks::Task task, const tasks::Trial
   if (name == "ball_speed_mps") return b.ball_speed_mps;
   if (name == "scored") return b.scored ? 1.0 : 0.0;
   if (name == "steps_to_score") return b.steps_to_score;
+  if (name == "turn_rate_dps") return b.turn_rate_dps;
+  if (name == "goal_miss_turning")
+    return tasks::GoalMissRateTurning(r, config.world, config.world.robot.control_step_s);
   return kNan;
 }
 
@@ -163,8 +168,7 @@ Study::CellWork Study::RunCell(const std::string& out, int index) const {
     t.start = r.start;
     t.repeat = r.repeat;
     t.seed = r.seed;
-    for (const std::string& m : plan_.metrics)
-      t.values.push_back(MetricValue(m, config.kind.task, r, b));
+    for (const std::string& m : plan_.metrics) t.values.push_back(MetricValue(m, config, r, b));
     trials.push_back(std::move(t));
   }
   io::WriteFileAtomic(

@@ -74,7 +74,9 @@ const std::vector<std::string>& StudyMetricNames() {
                                               "straightness",
                                               "ball_speed_mps",
                                               "scored",
-                                              "steps_to_score"};
+                                              "steps_to_score",
+                                              "turn_rate_dps",
+                                              "goal_miss_turning"};
   return names;
 }
 

@@ -28,7 +28,9 @@ BehaviourMetrics ComputeBehaviour(const TrialRecord& record, double control_step
   };
   double prev_bearing = bearing(pts.front());
   double prev_relative = WrapAngle(pts.front().robot.theta - prev_bearing);
+  double heading_turn = 0.0;
   for (std::size_t i = 1; i < pts.size(); ++i) {
+    heading_turn += std::fabs(WrapAngle(pts[i].robot.theta - pts[i - 1].robot.theta));
     const double b = bearing(pts[i]);
     bearing_turn += WrapAngle(b - prev_bearing);
     const double r = WrapAngle(pts[i].robot.theta - b);
@@ -46,6 +48,8 @@ BehaviourMetrics ComputeBehaviour(const TrialRecord& record, double control_step
   m.straightness = m.ball_path_m > 1e-9 ? m.ball_displacement_m / m.ball_path_m : kNan;
   const double duration_s = m.steps * control_step_s;
   m.ball_speed_mps = duration_s > 0.0 ? m.ball_path_m / duration_s : 0.0;
+  const double turned_s = static_cast<double>(pts.size() - 1) * control_step_s;
+  m.turn_rate_dps = turned_s > 0.0 ? heading_turn * 180.0 / kPi / turned_s : 0.0;
   return m;
 }
 

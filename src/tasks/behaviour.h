@@ -23,6 +23,8 @@ struct BehaviourMetrics {
   double ball_speed_mps = 0.0;        ///< ball path length / trial duration, m/s
   bool scored = false;                ///< push-to-goal: a goal was scored
   double steps_to_score = 0.0;        ///< push-to-goal: step of the goal (NaN: none)
+  /// Mean absolute turning rate of the heading over the steps, degrees/s (0 with no step).
+  double turn_rate_dps = 0.0;
 };
 
 /// Computes the metrics from a trial's recorded points (at least the initial point) and

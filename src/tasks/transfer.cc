@@ -52,6 +52,11 @@ SensorAgreement MeasureSensorAgreement(const std::vector<TrialRecord>& records,
   return a;
 }
 
+double GoalMissRateTurning(const TrialRecord& record, const world::WorldParams& world,
+                           double control_step_s) {
+  return MeasureSensorAgreement({record}, world, control_step_s).goal_turning.MissRate();
+}
+
 std::vector<double> BackendRun::Fitnesses() const {
   std::vector<double> f;
   for (const TrialRecord& r : records) f.push_back(r.outcome.fitness);

@@ -43,6 +43,11 @@ SensorAgreement MeasureSensorAgreement(const std::vector<TrialRecord>& records,
                                        const world::WorldParams& world,
                                        double control_step_s = 0.2);
 
+/// The goal detector's miss rate on one trial's turning steps (as SensorAgreement::goal_turning:
+/// steps turning at >= kTurningRateRadPerS with the goal visible); NaN when there is none.
+double GoalMissRateTurning(const TrialRecord& record, const world::WorldParams& world,
+                           double control_step_s = 0.2);
+
 /// One controller's trials in one backend.
 struct BackendRun {
   std::string backend;                      ///< "lut" or "bullet"

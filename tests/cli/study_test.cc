@@ -117,6 +117,39 @@ TEST_F(StudyTest, RunsAndWritesTheDocumentedColumns) {
   EXPECT_NE(r.err.find("9/9 cells"), std::string::npos) << r.err;
 }
 
+TEST_F(StudyTest, TurnRateAndGoalMissMetricsAreWrittenPerTrial) {
+  std::string text = SmallStudy(2, "lut", 60);
+  const std::string old_metrics = "metrics: [fitness, success, steps_to_ball]";
+  text.replace(text.find(old_metrics), old_metrics.size(),
+               "metrics: [turn_rate_dps, goal_miss_turning]");
+  const RunResult r = Study(Write("m.yaml", text), dir_ / "out", 1);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream trials(Slurp(dir_ / "out/trials.csv"));
+  std::string line;
+  std::getline(trials, line);
+  EXPECT_EQ(line,
+            "cell,controller,condition,backend,trial,start,repeat,seed,turn_rate_dps,"
+            "goal_miss_turning");
+  int rows = 0, turning = 0, misses_defined = 0;
+  while (std::getline(trials, line)) {
+    ++rows;
+    const std::string miss = line.substr(line.rfind(',') + 1);
+    const std::string head = line.substr(0, line.rfind(','));
+    const double turn = std::stod(head.substr(head.rfind(',') + 1));
+    EXPECT_GE(turn, 0.0) << line;
+    EXPECT_LT(turn, 400.0) << line;  // the Khepera turns at most about 170 degrees/s
+    if (turn > 1.0) ++turning;
+    if (miss != "nan") {
+      ++misses_defined;
+      EXPECT_GE(std::stod(miss), 0.0) << line;
+      EXPECT_LE(std::stod(miss), 1.0) << line;
+    }
+  }
+  EXPECT_EQ(rows, 2 * 2 * 16);
+  EXPECT_GT(turning, rows / 2) << "homing controllers turn towards the ball";
+  EXPECT_GT(misses_defined, 0) << "some homing trials turn with the goal in view";
+}
+
 TEST_F(StudyTest, ThreadCountDoesNotChangeTheBytes) {
   const std::string file =
       Write("s.yaml",

@@ -30,7 +30,8 @@ TEST(BehaviourTest, OrbitFacingTangentiallyIsRevolutionsWithoutSpins) {
   EXPECT_NEAR(m.spins, 0.0, 1e-9);
   EXPECT_NEAR(m.spins_per_revolution, 0.0, 1e-9);
   EXPECT_NEAR(m.steps_per_revolution, 100.0, 1e-9);
-  EXPECT_TRUE(std::isnan(m.straightness));  // the ball never moved
+  EXPECT_NEAR(m.turn_rate_dps, 4.0 * 180.0 / 40.0, 1e-9);  // 4 pi in 200 steps of 0.2 s
+  EXPECT_TRUE(std::isnan(m.straightness));                 // the ball never moved
 }
 
 TEST(BehaviourTest, SpinningOnTheSpotCountsSpins) {
@@ -47,6 +48,26 @@ TEST(BehaviourTest, SpinningOnTheSpotCountsSpins) {
   EXPECT_NEAR(m.ball_revolutions, 1.0, 1e-9);
   EXPECT_NEAR(m.spins, 3.0, 1e-9);
   EXPECT_NEAR(m.spins_per_revolution, 3.0, 1e-9);
+  // the heading turns 8 pi in 300 steps of 0.2 s: 24 degrees/s.
+  EXPECT_NEAR(m.turn_rate_dps, 24.0, 1e-9);
+}
+
+TEST(BehaviourTest, TurnRateIsTheMeanAbsoluteHeadingRate) {
+  // on the spot: +0.2 rad, -0.2 rad, +0.1 rad, 0 in four steps of 0.2 s, and across the wrap at
+  // pi (3.1 to -3.1 is 0.083 rad, not 6.2).
+  TrialRecord r;
+  int step = 0;
+  for (double theta : {0.0, 0.2, 0.0, 0.1, 0.1})
+    r.points.push_back(Point(step++, 0.3, 0.3, theta, 0.5, 0.3));
+  r.outcome.steps_run = 4;
+  EXPECT_NEAR(ComputeBehaviour(r, 0.2).turn_rate_dps, 0.5 / 0.8 * 180.0 / kPi, 1e-9);
+  TrialRecord w;
+  w.points = {Point(0, 0.3, 0.3, 3.1, 0.5, 0.3), Point(1, 0.3, 0.3, -3.1, 0.5, 0.3)};
+  w.outcome.steps_run = 1;
+  EXPECT_NEAR(ComputeBehaviour(w, 0.1).turn_rate_dps, (2.0 * kPi - 6.2) / 0.1 * 180.0 / kPi, 1e-9);
+  TrialRecord still;
+  still.points = {Point(0, 0.3, 0.3, 1.0, 0.5, 0.3)};
+  EXPECT_EQ(ComputeBehaviour(still, 0.2).turn_rate_dps, 0.0);
 }
 
 TEST(BehaviourTest, StraightPushIsStraightAndHasASpeed) {

@@ -57,6 +57,30 @@ TEST(TransferTest, GoalAgreementIsSplitByTurningRate) {
   EXPECT_EQ(Steps(MeasureSensorAgreement({r}, world, 0.1).goal_turning), 2);
 }
 
+TEST(TransferTest, GoalMissRateTurningCountsOnlyTurningStepsWithTheGoalInView) {
+  const world::WorldParams world;
+  // facing the goal (wall x = length) from (0.2, 0.35): turning steps of 1 rad/s that swing the
+  // heading between -0.1 and +0.1 rad keep the goal in view.
+  TrialRecord r = Trial(1, 1.0);
+  const double thetas[] = {0.1, -0.1, 0.1, -0.1, -0.1};
+  const double goal[] = {1.0, 0.0, 0.0, 1.0, 0.0};  // the last step is steady: not counted
+  for (int i = 0; i < 5; ++i) {
+    TrajectoryPoint p = r.points.back();
+    p.robot.theta = thetas[i];
+    p.sensors.goal_detector = goal[i];
+    r.points.push_back(p);
+  }
+  for (const TrajectoryPoint& p : r.points)
+    ASSERT_TRUE(world::ComputeView(world, p.robot, &p.ball).goal.visible());
+  EXPECT_NEAR(GoalMissRateTurning(r, world, 0.2), 0.5, 1e-12);  // 2 of 4 turning steps missed
+  EXPECT_EQ(GoalMissRateTurning(r, world, 0.2),
+            MeasureSensorAgreement({r}, world, 0.2).goal_turning.MissRate());
+  // facing away from the goal it is never in view: NaN.
+  TrialRecord away = r;
+  for (TrajectoryPoint& p : away.points) p.robot.theta += kPi;
+  EXPECT_TRUE(std::isnan(GoalMissRateTurning(away, world, 0.2)));
+}
+
 TEST(TransferTest, SameFitnessIsNotSignificantDifferentIs) {
   ControllerTransfer same;
   for (double f : {150.0, 160.0, 170.0, 165.0}) {
