@@ -40,6 +40,8 @@ void Serialize(Archive* a, world::RobotParams* p) {
   a->Field("control_step_s", &p->control_step_s, Check::Positive());
   a->Field("speed_unit_mps", &p->speed_unit_mps, Check::Positive());
   a->Field("speed_levels", &p->speed_levels, Check::InRange(-20, 20).With("(speed units)"));
+  a->Field("max_turn_dps", &p->max_turn_dps,
+           Check::InRange(0.0, 3600.0).With("(degrees/s; 0 = no limit)"));
   a->Field("ir_angle_deg", &p->ir_angle_deg, Check::InRange(-180.0, 180.0).With("(degrees)"));
   a->Field("camera_height_m", &p->camera_height_m, Check::Positive());
   a->Field("camera_forward_m", &p->camera_forward_m);

@@ -39,6 +39,9 @@ struct RobotParams {
   double speed_unit_mps = 0.008;  ///< one Khepera speed unit (0.08 mm / 10 ms), m/s
   /// The 8 wheel speed levels a 3-bit wheel command selects, in Khepera speed units.
   std::array<int, kNumSpeedLevels> speed_levels{-10, -6, -3, 0, 3, 6, 8, 10};
+  /// Largest nominal turn rate a command may ask for, degrees/s (0: no limit): a command turning
+  /// faster is replaced by world::LimitTurnRate's nearest one that does not (thesis 8.7).
+  double max_turn_dps = 0.0;
   /// IR sensor directions relative to the heading, degrees (counter-clockwise positive):
   /// 0 left, 1 front-left 45, 2 and 3 front, 4 front-right 45, 5 right, 6 and 7 back.
   std::array<double, kNumIr> ir_angle_deg{90, 45, 10, -10, -45, -90, -165, 165};

@@ -80,6 +80,32 @@ TEST_P(BackendSuite, SpinningOnTheSpotKeepsPosition) {
   EXPECT_GT(turned, 2.0 * kPi);  // several turns: 32 mm of wheel travel per step
 }
 
+TEST_P(BackendSuite, TurnRateLimitReplacesFastTurnsWithTheNearestSlowerCommand) {
+  auto limited_model = std::make_shared<world::RobotModel>(*SuiteModel());
+  limited_model->params.robot.max_turn_dps = 60.0;  // -10/+10 units turn at 173 degrees/s
+  auto limited = GetParam().make(limited_model);
+  auto free = Make();
+  auto reference = Make();
+  const TrialStart s = Start(0.4, 0.35, 0.0, {0.15, 0.15});
+  for (world::Backend* b : {limited.get(), free.get(), reference.get()}) b->Reset(s, 5);
+  const MotorCommand slow{2, 4};  // -3 / +3 units: 52 degrees/s, the nearest within 60
+  double turned_limited = 0.0, turned_free = 0.0;
+  for (int i = 0; i < 10; ++i) {
+    const double before_limited = limited->observation().robot.theta;
+    const double before_free = free->observation().robot.theta;
+    limited->Step(kSpinLeft);
+    free->Step(kSpinLeft);
+    reference->Step(slow);
+    EXPECT_EQ(limited->observation().command.left, slow.left);
+    EXPECT_EQ(limited->observation().command.right, slow.right);
+    EXPECT_EQ(limited->observation().robot.theta, reference->observation().robot.theta);
+    EXPECT_EQ(limited->observation().robot.x, reference->observation().robot.x);
+    turned_limited += std::abs(WrapAngle(limited->observation().robot.theta - before_limited));
+    turned_free += std::abs(WrapAngle(free->observation().robot.theta - before_free));
+  }
+  EXPECT_LT(turned_limited, 0.5 * turned_free);
+  EXPECT_GT(turned_limited, 0.0);
+}
 TEST_P(BackendSuite, IrRisesNearWallsAndTheBall) {
   auto b = Make();
   const world::WorldParams& w = SuiteModel()->params;

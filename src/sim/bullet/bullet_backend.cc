@@ -21,6 +21,7 @@
 #include "core/rng.h"
 #include "world/ir_model.h"
 #include "world/odometry_model.h"
+#include "world/turn_limit.h"
 
 namespace evoball::sim {
 namespace {
@@ -561,11 +562,12 @@ void BulletBackend::Reset(const world::TrialStart& start, std::uint64_t trial_se
 void BulletBackend::Step(const world::MotorCommand& command) noexcept {
   Impl& m = *impl_;
   if (m.obs.termination != world::Termination::kNone || m.robot == nullptr) return;
-  const Pose2 motion = m.SampleWheelMotion(command);
+  const world::MotorCommand limited = world::LimitTurnRate(command, m.wp().robot);
+  const Pose2 motion = m.SampleWheelMotion(limited);
   m.step_start = m.obs.robot;
   m.arc_length_m = ArcLength(motion);
   m.arc_turn_rad = motion.theta;
-  m.obs.command = command;
+  m.obs.command = limited;
   m.obs.contacts = world::Contacts{};
   m.subs[0] = {0.0, m.obs.robot, m.obs.ball};
   m.sub_ball_v[0] = m.obs.ball_velocity;

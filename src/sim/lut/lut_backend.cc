@@ -11,6 +11,7 @@
 #include "core/fast_normal.h"
 #include "world/ir_model.h"
 #include "world/odometry_model.h"
+#include "world/turn_limit.h"
 
 namespace evoball::sim {
 namespace {
@@ -202,8 +203,7 @@ void LutBackend::MoveBall(const Pose2& robot, world::Contacts* contacts) noexcep
 void LutBackend::Step(const world::MotorCommand& command) noexcept {
   if (obs_.termination != world::Termination::kNone) return;
   const world::WorldParams& w = model_->params;
-  world::MotorCommand cmd{std::clamp(command.left, 0, world::kNumSpeedLevels - 1),
-                          std::clamp(command.right, 0, world::kNumSpeedLevels - 1)};
+  const world::MotorCommand cmd = world::LimitTurnRate(command, w.robot);
   const world::WheelStats& e = model_->odometry->entries[cmd.left][cmd.right];
   double dl = e.left_mean_m, dr = e.right_mean_m;
   if (params_.odometry_noise) {
