@@ -1,11 +1,14 @@
 // `evoball sensor train CONFIG --dataset DIR --out DIR`: evolves a virtual sensor (thesis 6.3,
 // 7.1) and writes the sensor file with its training report. `evoball sensor characterise SENSOR
 // --dataset DIR --out FILE`: characterises a sensor on the test set (thesis 7.2) and writes the
-// table the lut backend reads. Formats: docs/vision.md.
+// table the lut backend reads. `evoball sensor blur-response DETECTOR --dataset-config FILE
+// --out FILE.csv`: the detector's miss rate against turn rate and light level under motion blur
+// (thesis 8.6.1). Formats: docs/vision.md.
 
 #include <fmt/core.h>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -14,12 +17,17 @@
 
 #include "cli/build_info.h"
 #include "cli/command.h"
+#include "config/dataset_config.h"
+#include "config/project_path.h"
+#include "config/render_config.h"
 #include "core/error.h"
 #include "core/thread_pool.h"
 #include "io/dataset_io.h"
 #include "io/files.h"
 #include "io/sensor_file.h"
 #include "io/sensor_tables.h"
+#include "render/factory.h"
+#include "vision/blur_response.h"
 #include "vision/characterise.h"
 #include "vision/train.h"
 
@@ -222,6 +230,113 @@ int RunCharacterise(const CharacteriseOptions& o) {
   return 0;
 }
 
+struct BlurResponseOptions {
+  std::string sensor;
+  std::string dataset_config;
+  std::vector<std::string> sets;
+  std::string split = "test";
+  std::vector<double> spin_dps{0, 45, 90, 135, 180, 270, 360};
+  std::vector<double> light{1.0};
+  int frames = 0;
+  int bootstrap = 2000;
+  std::uint64_t seed = 1;
+  std::string appearance = config::kDefaultAppearancePath;
+  int threads = 1;
+  std::string out;
+};
+
+/// The most turn rate `sensor blur-response` takes, degrees/s (ten revolutions a second).
+constexpr double kMaxBlurSpinDps = 3600.0;
+
+std::string RateColumns(const vision::RateEstimate& e) {
+  return fmt::format("{},{},{},{},{},{},{},{}", e.frames, e.events, e.rate, e.wilson_lo,
+                     e.wilson_hi, e.cluster_lo, e.cluster_hi, e.clusters);
+}
+
+int RunBlurResponse(const BlurResponseOptions& o) {
+  CheckThreadCount(o.threads, "--threads");
+  for (double s : o.spin_dps)
+    if (!(s >= 0.0 && s <= kMaxBlurSpinDps))
+      throw InputError(
+          "", 0, "--spin-dps",
+          fmt::format("turn rates must be in [0, {}] degrees/s, got {}", kMaxBlurSpinDps, s));
+  for (double l : o.light)
+    if (!(l > 0.0 && l <= 10.0))
+      throw InputError("", 0, "--light", fmt::format("light levels must be in (0, 10], got {}", l));
+  if (o.frames < 0)
+    throw InputError("", 0, "--frames", fmt::format("must not be negative, got {}", o.frames));
+  if (o.bootstrap < 100)
+    throw InputError("", 0, "--bootstrap",
+                     fmt::format("at least 100 replicates, got {}", o.bootstrap));
+  const vision::Sensor sensor = io::LoadSensor(o.sensor);
+  if (!vision::IsDetector(sensor.kind))
+    throw InputError(io::ResolveSensorPath(o.sensor), 0, "sensor",
+                     fmt::format("'{}' is a {}, not a detector", sensor.name,
+                                 vision::SensorKindName(sensor.kind)));
+  const vision::DatasetConfig config = config::LoadDatasetConfig(o.dataset_config, o.sets);
+  world::WorldParams world;
+  world.robot = config.robot;
+  if (world.robot.camera_pixels % sensor.pixels() != 0)
+    throw InputError(o.dataset_config, 0, "camera.pixels",
+                     fmt::format("the camera's {} pixels cannot be sub-sampled to the sensor's {}",
+                                 world.robot.camera_pixels, sensor.pixels()));
+  const render::SceneAppearance appearance =
+      config::LoadAppearance(config::ResolveProjectPath(o.appearance));
+  const vision::Plan plan = vision::MakePlan(config, world);
+  const vision::Split* split = nullptr;
+  for (const vision::Split& s : plan.splits)
+    if (s.name == o.split) split = &s;
+  if (split == nullptr)
+    throw InputError("", 0, "--split", fmt::format("no split '{}' in the plan", o.split));
+  // every k-th image of the split, so that at most --frames are rendered.
+  const std::size_t all = split->indices.size();
+  const std::size_t step =
+      o.frames > 0 ? std::max<std::size_t>(1, (all + static_cast<std::size_t>(o.frames) - 1) /
+                                                  static_cast<std::size_t>(o.frames))
+                   : 1;
+  std::vector<vision::ImageRecord> frames;
+  for (std::size_t i = 0; i < all; i += step)
+    frames.push_back(plan.records[static_cast<std::size_t>(split->indices[i])]);
+  render::CameraParams camera = config.camera;
+  camera.output_pixels = world.robot.camera_pixels;
+  vision::BlurResponseOptions options;
+  options.spin_dps = o.spin_dps;
+  options.light_levels = o.light;
+  options.frame_seed = config.seed;
+  options.bootstrap_seed = o.seed;
+  options.bootstrap = o.bootstrap;
+  ThreadPool pool(o.threads);
+  const std::vector<vision::BlurResponseCell> cells = vision::MeasureBlurResponse(
+      sensor, frames, world, [&] { return render::MakeLineCamera(camera, world, appearance); },
+      options, &pool);
+  std::string csv =
+      "light_level,spin_dps,mean_integration_s,mean_subframes,in_view_frames,misses,miss_rate,"
+      "miss_wilson_lo,miss_wilson_hi,miss_cluster_lo,miss_cluster_hi,in_view_placements,"
+      "out_of_view_frames,false_alarms,false_alarm_rate,false_alarm_wilson_lo,"
+      "false_alarm_wilson_hi,false_alarm_cluster_lo,false_alarm_cluster_hi,"
+      "out_of_view_placements\n";
+  for (const vision::BlurResponseCell& c : cells)
+    csv += fmt::format("{},{},{},{},{},{}\n", c.light_level, c.spin_dps, c.mean_integration_s,
+                       c.mean_subframes, RateColumns(c.miss), RateColumns(c.false_alarm));
+  io::WriteFileAtomic(o.out, csv);
+  fmt::print(
+      "{} ({}): {} frames of split '{}' ({} with the object in view), bootstrap over "
+      "placements\n",
+      sensor.name, io::ResolveSensorPath(o.sensor), frames.size(), o.split,
+      cells.front().miss.frames);
+  fmt::print("{:>6} {:>8} {:>9} {:>6} {:>24} {:>24}\n", "light", "deg/s", "t_int s", "subfr",
+             "miss rate [95% cluster]", "false alarms [95%]");
+  for (const vision::BlurResponseCell& c : cells)
+    fmt::print(
+        "{:>6.2f} {:>8.0f} {:>9.4f} {:>6.1f} {:>8.3f} [{:.3f}, {:.3f}] {:>8.3f} [{:.3f}, "
+        "{:.3f}]\n",
+        c.light_level, c.spin_dps, c.mean_integration_s, c.mean_subframes, c.miss.rate,
+        c.miss.cluster_lo, c.miss.cluster_hi, c.false_alarm.rate, c.false_alarm.cluster_lo,
+        c.false_alarm.cluster_hi);
+  fmt::print("wrote {}\n", o.out);
+  return 0;
+}
+
 EVOBALL_REGISTER_COMMAND(61, [](CLI::App& app, int* exit_status) {
   CLI::App* group = GetOrAddGroup(app, "sensor", "Virtual sensors: train and characterise");
   {
@@ -253,6 +368,31 @@ EVOBALL_REGISTER_COMMAND(61, [](CLI::App& app, int* exit_status) {
     sub->add_option("--bins", opts->bins, "Buckets per factor");
     sub->add_option("--min-bucket", opts->min_bucket, "Fewest images per bucket");
     sub->final_callback([opts, exit_status] { *exit_status = RunCharacterise(*opts); });
+  }
+  {
+    auto opts = std::make_shared<BlurResponseOptions>();
+    CLI::App* sub = group->add_subcommand(
+        "blur-response",
+        "A detector's miss rate against turn rate and light level under motion blur, on the "
+        "re-rendered frames of a dataset config's split");
+    sub->add_option("SENSOR", opts->sensor, "Detector file or name (data/sensors/trained/)")
+        ->required();
+    sub->add_option("--dataset-config", opts->dataset_config,
+                    "Dataset config whose planned scenes are rendered (configs/datasets/)")
+        ->required();
+    sub->add_option("--set", opts->sets, "Dataset config override key=value (repeatable)");
+    sub->add_option("--split", opts->split, "Split of the plan whose frames are rendered");
+    sub->add_option("--spin-dps", opts->spin_dps, "Turn rates on the spot, degrees/s")
+        ->delimiter(',');
+    sub->add_option("--light", opts->light, "Light levels (1 = the normal room)")->delimiter(',');
+    sub->add_option("--frames", opts->frames,
+                    "At most this many frames, evenly spaced over the split (0: all)");
+    sub->add_option("--bootstrap", opts->bootstrap, "Cluster-bootstrap replicates");
+    sub->add_option("--seed", opts->seed, "Bootstrap seed")->check(Unsigned64());
+    sub->add_option("--appearance", opts->appearance, "Scene reflectances");
+    sub->add_option("--threads,-j", opts->threads, "Threads (results do not depend on it)");
+    sub->add_option("--out,-o", opts->out, "Output CSV file")->check(NonEmptyPath())->required();
+    sub->final_callback([opts, exit_status] { *exit_status = RunBlurResponse(*opts); });
   }
 });
 
