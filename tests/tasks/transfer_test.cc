@@ -60,9 +60,9 @@ TEST(TransferTest, GoalAgreementIsSplitByTurningRate) {
 TEST(TransferTest, GoalMissRateTurningCountsOnlyTurningStepsWithTheGoalInView) {
   const world::WorldParams world;
   // facing the goal (wall x = length) from (0.2, 0.35): turning steps of 1 rad/s that swing the
-  // heading between -0.1 and +0.1 rad keep the goal in view.
+  // heading between 0 and 0.2 rad keep the goal in view.
   TrialRecord r = Trial(1, 1.0);
-  const double thetas[] = {0.1, -0.1, 0.1, -0.1, -0.1};
+  const double thetas[] = {0.2, 0.0, 0.2, 0.0, 0.0};
   const double goal[] = {1.0, 0.0, 0.0, 1.0, 0.0};  // the last step is steady: not counted
   for (int i = 0; i < 5; ++i) {
     TrajectoryPoint p = r.points.back();
