@@ -5,6 +5,7 @@
 #include "app/backend_setup.h"
 #include "config/gp_config.h"
 #include "config/task_config.h"
+#include "config/toy_image_config.h"
 #include "core/error.h"
 #include "tasks/multiplexer.h"
 #include "tasks/toy_image.h"
@@ -38,27 +39,7 @@ std::unique_ptr<tasks::Experiment> MakeMultiplexer6(ConfigReader& root) {
 
 std::unique_ptr<tasks::Experiment> MakeToyImage(ConfigReader& root) {
   ConfigReader section = root.Child("toy_image");
-  tasks::ToyImageParams task;
-  section.Read("images", &task.images);
-  section.Read("validation_images", &task.validation_images);
-  section.Read("data_seed", &task.data_seed);
-  section.Read("noise_sd", &task.noise_sd);
-  gp::ClassifierOptions& lang = task.language;
-  section.Read("pixels", &lang.pixels);
-  section.Read("with_minmax", &lang.with_minmax);
-  section.Read("with_edge1", &lang.with_edge1);
-  section.Read("with_edge2", &lang.with_edge2);
-  section.Read("minmax_index", &lang.minmax_index);
-  section.Read("pixel_terminals", &lang.pixel_terminals);
-  std::vector<double> range;
-  section.Read("constant_range", &range);
-  if (!range.empty()) {
-    section.Require(range.size() == 2 && range[0] < range[1], "constant_range",
-                    "expected [lo, hi] with lo < hi");
-    lang.constant_lo = range[0];
-    lang.constant_hi = range[1];
-  }
-  section.Finish();
+  const tasks::ToyImageParams task = config::ReadToyImageParams(section);
   ConfigReader gp_section = root.Child("gp");
   const gp::GpParams params = ReadGpParams(gp_section);
   return AtKey(section, [&] {

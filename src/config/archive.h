@@ -98,6 +98,13 @@ class ReadArchive {
     }
   }
 
+  /// As Field, but an absent key is "is required".
+  template <class T>
+  void RequiredField(std::string_view key, T* value, const Check& check = {}) {
+    if (!r_->Has(key)) r_->Fail(key, "is required");
+    Field(key, value, check);
+  }
+
   /// Reads a list that must hold exactly N items when given; check applies to every item.
   template <class T, std::size_t N>
   void Field(std::string_view key, std::array<T, N>* value, const Check& check = {}) {
@@ -176,6 +183,12 @@ class WriteArchive {
     Put(key, Text(*value));
   }
 
+  /// Writes a field that reading requires, as Field.
+  template <class T>
+  void RequiredField(std::string_view key, T* value, const Check& check = {}) {
+    Field(key, value, check);
+  }
+
   /// Writes an enum by its name.
   template <class E>
   void Enum(std::string_view key, E* value,
@@ -250,6 +263,70 @@ class WriteArchive {
   std::string text_;
   std::string flow_text_;
 };
+
+/// Checks the values already in a struct against the ranges its Serialize declares (for values
+/// set in code rather than read, e.g. a randomised draw): the first field outside its range.
+class CheckArchive {
+ public:
+  /// False: this archive only looks.
+  static constexpr bool kWrites = false;
+
+  /// Checks one number field (lists are not checked).
+  template <class T>
+  void Field(std::string_view key, T* value, const Check& check = {}) {
+    if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) {
+      if (problem_.empty() && !check.empty() && !check.Accepts(static_cast<double>(*value))) {
+        key_ = prefix_ + std::string(key);
+        problem_ = check.Message(fmt::format("{}", *value));
+      }
+    }
+  }
+  /// As Field.
+  template <class T>
+  void RequiredField(std::string_view key, T* value, const Check& check = {}) {
+    Field(key, value, check);
+  }
+  /// Enums hold a listed value by construction.
+  template <class E>
+  void Enum(std::string_view, E*, std::initializer_list<std::pair<const char*, E>>) {}
+  /// Checks a child's fields (keys reported as "child.key").
+  template <class S>
+  void Section(std::string_view key, S* value) {
+    CheckArchive child;
+    child.prefix_ = prefix_ + std::string(key) + ".";
+    Serialize(&child, value);
+    if (problem_.empty()) {
+      key_ = child.key_;
+      problem_ = child.problem_;
+    }
+  }
+  /// As Section.
+  template <class S>
+  void FlowSection(std::string_view key, S* value) {
+    Section(key, value);
+  }
+  /// Checks between fields are the reader's.
+  void Require(bool, std::string_view, const std::string&) {}
+
+  /// The dotted key of the first field out of range, or empty when all are in range.
+  const std::string& key() const { return key_; }
+  /// Its "must be in [lo, hi], got X" message.
+  const std::string& problem() const { return problem_; }
+
+ private:
+  std::string prefix_;
+  std::string key_;
+  std::string problem_;
+};
+
+/// The first field of value outside the range its Serialize declares: {dotted key, message}, or
+/// two empty strings when every field is in range.
+template <class S>
+std::pair<std::string, std::string> FirstRangeProblem(S value) {
+  CheckArchive a;
+  Serialize(&a, &value);
+  return {a.key(), a.problem()};
+}
 
 /// Throws InputError at a key below section given as a dotted path ("islands.count"), at the
 /// line of the key in its own mapping.

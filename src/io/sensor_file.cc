@@ -6,9 +6,11 @@
 #include <filesystem>
 #include <string_view>
 
+#include "config/archive.h"
 #include "config/config_reader.h"
 #include "config/gp_config.h"
 #include "config/project_path.h"
+#include "config/sensor_file_config.h"
 #include "core/error.h"
 #include "core/hash.h"
 #include "gp/sexpr.h"
@@ -21,18 +23,10 @@ namespace {
 
 constexpr int kSensorFormatVersion = 1;
 
+// Reads a `language:` mapping through its field list (config/sensor_file_config.h).
 void ReadLanguage(ConfigReader& l, gp::ClassifierOptions* o) {
-  l.Read("pixels", &o->pixels);
-  l.Read("with_minmax", &o->with_minmax);
-  l.Read("with_edge1", &o->with_edge1);
-  l.Read("with_edge2", &o->with_edge2);
-  l.Read("minmax_index", &o->minmax_index);
-  l.Read("pixel_terminals", &o->pixel_terminals);
-  l.Read("constant_lo", &o->constant_lo);
-  l.Read("constant_hi", &o->constant_hi);
-  l.Require(o->pixels == 16 || o->pixels == 32 || o->pixels == 64, "pixels",
-            fmt::format("must be 16, 32 or 64, got {}", o->pixels));
-  l.Finish();
+  config::SensorLanguage language{o};
+  config::ReadSection(l, &language);
 }
 
 vision::SensorKind ReadKind(ConfigReader& r, const std::string& key) {
@@ -107,30 +101,22 @@ vision::TrainConfig LoadTrainConfig(const std::string& path,
 std::string FormatSensor(const vision::Sensor& s) {
   std::string t;
   auto out = std::back_inserter(t);
-  const gp::ClassifierOptions& l = s.language;
-  const vision::SensorProvenance& p = s.provenance;
   fmt::format_to(out, "# evoball trained virtual sensor (format: docs/vision.md)\n");
   fmt::format_to(out, "format: evoball-sensor\nversion: {}\nname: {}\nsensor: {}\n",
                  kSensorFormatVersion, s.name, vision::SensorKindName(s.kind));
   fmt::format_to(out, "intensity_scale: {}\n", s.intensity_scale);
-  fmt::format_to(out,
-                 "language: {{pixels: {}, with_minmax: {}, with_edge1: {}, with_edge2: {}, "
-                 "minmax_index: {}, pixel_terminals: {}, constant_lo: {}, constant_hi: {}}}\n",
-                 l.pixels, l.with_minmax, l.with_edge1, l.with_edge2, l.minmax_index,
-                 l.pixel_terminals, l.constant_lo, l.constant_hi);
-  if (!vision::IsDetector(s.kind))
-    fmt::format_to(out, "position: {{edges: [{}], values: [{}]}}\n",
-                   fmt::join(s.position_edges, ", "), fmt::join(s.position_values, ", "));
-  fmt::format_to(out,
-                 "provenance:\n  dataset: {}\n  dataset_hash: {}\n  train_split: {}\n"
-                 "  validation_split: {}\n  seed: {}\n  generation: {}\n  generations_run: {}\n"
-                 "  train_fitness: {}\n  validation_fitness: {}\n  anomalous_removed: {}\n"
-                 "  config: {}\n  generator: {}\n",
-                 config::YamlQuoted(p.dataset), config::YamlQuoted(p.dataset_hash),
-                 config::YamlQuoted(p.train_split), config::YamlQuoted(p.validation_split), p.seed,
-                 p.generation, p.generations_run, p.train_fitness, p.validation_fitness,
-                 p.anomalous_removed, config::YamlQuoted(p.config),
-                 config::YamlQuoted(p.generator));
+  // the sections through their field lists (config/sensor_file_config.h); the header lines and
+  // the tree above and below are the file format's own (an unquoted name, the kind's message).
+  config::WriteArchive sections;
+  gp::ClassifierOptions language = s.language;
+  config::SensorLanguage language_fields{&language};
+  sections.FlowSection("language", &language_fields);
+  std::vector<double> edges = s.position_edges, values = s.position_values;
+  config::SensorPosition position{&edges, &values};
+  if (!vision::IsDetector(s.kind)) sections.FlowSection("position", &position);
+  vision::SensorProvenance provenance = s.provenance;
+  sections.Section("provenance", &provenance);
+  t += sections.text();
   fmt::format_to(out, "tree: {}\n", config::YamlQuoted(gp::ToSexpr(s.tree, *s.primitives)));
   return t;
 }
@@ -164,32 +150,12 @@ vision::Sensor ParseSensor(const std::string& text, const std::string& name, int
                                  s.language.pixels, expected_pixels));
   if (!vision::IsDetector(s.kind)) {
     ConfigReader p = root.Child("position", true);
-    p.ReadRequired("edges", &s.position_edges);
-    p.ReadRequired("values", &s.position_values);
-    p.Require(s.position_values.size() == s.position_edges.size() + 1 && !s.position_values.empty(),
-              "values", "needs exactly one more value than edges");
-    for (std::size_t i = 1; i < s.position_edges.size(); ++i)
-      p.Require(s.position_edges[i] > s.position_edges[i - 1], "edges", "must increase");
-    for (double v : s.position_values)
-      p.Require(v >= 0.0 && v <= 1.0, "values", "must lie in [0, 1]");
-    p.Finish();
+    config::SensorPosition position{&s.position_edges, &s.position_values};
+    config::ReadSection(p, &position);
   }
   {
     ConfigReader p = root.Child("provenance");
-    vision::SensorProvenance& v = s.provenance;
-    p.Read("dataset", &v.dataset);
-    p.Read("dataset_hash", &v.dataset_hash);
-    p.Read("train_split", &v.train_split);
-    p.Read("validation_split", &v.validation_split);
-    p.Read("seed", &v.seed);
-    p.Read("generation", &v.generation);
-    p.Read("generations_run", &v.generations_run);
-    p.Read("train_fitness", &v.train_fitness);
-    p.Read("validation_fitness", &v.validation_fitness);
-    p.Read("anomalous_removed", &v.anomalous_removed);
-    p.Read("config", &v.config);
-    p.Read("generator", &v.generator);
-    p.Finish();
+    config::ReadSection(p, &s.provenance);
   }
   std::string tree;
   root.ReadRequired("tree", &tree);

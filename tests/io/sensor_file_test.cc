@@ -52,6 +52,41 @@ TEST(SensorFile, RoundTripsExactly) {
   EXPECT_EQ(r.Read(img), s.Read(img));
 }
 
+TEST(SensorFile, TheShippedSensorsFormatBackToTheirBytes) {
+  // the shipped files were written by FormatSensor: reading and writing them through the
+  // sections' field lists (config/sensor_file_config.h) gives the same bytes.
+  for (const char* name : {"ball_detector", "goal_detector", "ball_position"}) {
+    const std::string path =
+        std::string(EVOBALL_SOURCE_DIR) + "/data/sensors/trained/" + name + ".yaml";
+    const std::string text = ReadFile(path);
+    EXPECT_EQ(FormatSensor(ParseSensor(text, path)), text) << path;
+  }
+}
+
+TEST(SensorFile, SectionErrorsNameTheirLineAndKey) {
+  const std::string text = FormatSensor(PositionSensor());
+  auto error_of = [](const std::string& t) {
+    try {
+      ParseSensor(t, "s.yaml");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  std::string t = text;
+  t.replace(t.find("pixels: 32"), 10, "pixels: 30");
+  EXPECT_EQ(error_of(t), "s.yaml:7: key 'language.pixels': must be 16, 32 or 64, got 30");
+  t = text;
+  t.replace(t.find("edges: "), 7, "edgez: ");
+  EXPECT_EQ(error_of(t), "s.yaml:8: key 'position.edges': is required");
+  t = text;
+  t.replace(t.find("  seed: 7"), 9, "  seed: x");
+  EXPECT_NE(error_of(t).find("s.yaml:14: key 'provenance.seed'"), std::string::npos) << error_of(t);
+  t = text;
+  t.replace(t.find("  seed: 7"), 9, "  sead: 7");
+  EXPECT_NE(error_of(t).find("s.yaml:14: key 'provenance.sead'"), std::string::npos) << error_of(t);
+}
+
 TEST(SensorFile, WrongPixelCountAndBadTreesAreInputErrors) {
   const std::string text = FormatSensor(PositionSensor());
   try {
