@@ -8,11 +8,7 @@ namespace evoball::config {
 
 sim::BulletParams ReadBulletParams(ConfigReader& section) {
   sim::BulletParams p;
-  ReadArchive a(&section);
-  Serialize(&a, &p);
-  const sim::BulletParamsError err = sim::ValidateBulletParams(p);
-  if (!err.key.empty()) section.Fail(err.key, err.message);
-  section.Finish();
+  ReadSection(section, &p);
   return p;
 }
 

@@ -191,10 +191,10 @@ RandomiseSpec ReadRandomise(ConfigReader& root, const sim::LutParams& lut,
       Probe(key, &v, &lv, &bv, nullptr);
       std::string why;
       if (!check.empty() && !check.Accepts(v)) why = check.Message(fmt::format("{}", v));
-      if (why.empty() && SplitKey(key).first == "bullet") {
-        const sim::BulletParamsError err = sim::ValidateBulletParams(bv);
-        if (!err.key.empty()) why = err.message;
-      }
+      // an integer key is set to the rounded draw: check what the params would hold.
+      if (why.empty())
+        why = SplitKey(key).first == "bullet" ? FirstRangeProblem(bv).second
+                                              : FirstRangeProblem(lv).second;
       if (!why.empty())
         entry.Fail(
             k.distribution == Distribution::kUniform ? (v == k.from ? "from" : "to")

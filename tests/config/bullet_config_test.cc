@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
+#include <utility>
 
 #include "core/error.h"
 
@@ -96,6 +98,23 @@ TEST(BulletConfig, OutOfRangeValuesNameFileLineAndKey) {
   EXPECT_EQ(e.key(), "bullet.servo_max_force_n");
   e = ErrorOf("bullet:\n  solver_iterations: 0\n");
   EXPECT_EQ(e.key(), "bullet.solver_iterations");
+}
+
+TEST(BulletConfig, TheRangesAreTheFieldLists) {
+  EXPECT_EQ(ErrorOf("bullet:\n  substep_hz: 5\n").message(), "must be in [10, 10000], got 5");
+  EXPECT_EQ(ErrorOf("bullet:\n  servo_max_torque_nm: 0\n").message(),
+            "must be in [1e-09, 10], got 0");
+  EXPECT_EQ(ErrorOf("bullet:\n  split_impulse_threshold_m: 0.5\n").message(),
+            "must be in [-0.01, 0], got 0.5");
+  // values set in code are checked against the same list
+  EXPECT_EQ(FirstRangeProblem(sim::BulletParams{}).first, "");
+  sim::BulletParams p;
+  p.ball_wall_restitution = 1.5;
+  EXPECT_EQ(FirstRangeProblem(p), (std::pair<std::string, std::string>{
+                                      "ball_wall_restitution", "must be in [0, 1], got 1.5"}));
+  p = {};
+  p.wheel_slip_sd = std::nan("");
+  EXPECT_EQ(FirstRangeProblem(p).first, "wheel_slip_sd");
 }
 
 TEST(BulletConfig, UnknownKeysWrongTypesAndModesAreErrors) {

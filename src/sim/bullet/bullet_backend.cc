@@ -10,7 +10,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <string>
 #include <utility>
@@ -66,46 +65,7 @@ double ArcLength(const Pose2& motion) {
   return motion.x * w / s;
 }
 
-void CheckRange(BulletParamsError* err, const char* key, double value, double lo, double hi) {
-  if (!err->key.empty()) return;
-  if (!(value >= lo && value <= hi)) {
-    err->key = key;
-    char buf[128];
-    std::snprintf(buf, sizeof buf, "must be in [%g, %g], got %g", lo, hi, value);
-    err->message = buf;
-  }
-}
-
 }  // namespace
-
-BulletParamsError ValidateBulletParams(const BulletParams& p) {
-  BulletParamsError e;
-  CheckRange(&e, "substep_hz", p.substep_hz, 10.0, 10000.0);
-  CheckRange(&e, "solver_iterations", p.solver_iterations, 1, 1000);
-  CheckRange(&e, "ball_inertia_factor", p.ball_inertia_factor, 0.1, 1.0);
-  CheckRange(&e, "ball_rolling_resistance", p.ball_rolling_resistance, 0.0, 1.0);
-  CheckRange(&e, "ball_spin_resistance_m", p.ball_spin_resistance_m, 0.0, 0.05);
-  CheckRange(&e, "ball_floor_friction", p.ball_floor_friction, 0.0, 10.0);
-  CheckRange(&e, "ball_wall_friction", p.ball_wall_friction, 0.0, 10.0);
-  CheckRange(&e, "ball_robot_friction", p.ball_robot_friction, 0.0, 10.0);
-  CheckRange(&e, "ball_wall_restitution", p.ball_wall_restitution, 0.0, 1.0);
-  CheckRange(&e, "ball_robot_restitution", p.ball_robot_restitution, 0.0, 1.0);
-  CheckRange(&e, "restitution_threshold_mps", p.restitution_threshold_mps, 0.0, 1.0);
-  CheckRange(&e, "split_impulse_threshold_m", p.split_impulse_threshold_m, -0.01, 0.0);
-  CheckRange(&e, "servo_max_force_n", p.servo_max_force_n, 1e-6, 100.0);
-  CheckRange(&e, "servo_max_torque_nm", p.servo_max_torque_nm, 1e-9, 10.0);
-  CheckRange(&e, "servo_tau_s", p.servo_tau_s, 0.0, 1.0);
-  CheckRange(&e, "contact_distance_m", p.contact_distance_m, 0.0, 0.005);
-  CheckRange(&e, "ir_gain", p.ir_gain, 0.0, 10.0);
-  CheckRange(&e, "ir_noise_scale", p.ir_noise_scale, 0.0, 100.0);
-  CheckRange(&e, "wheel_left_gain", p.wheel_left_gain, 0.0, 2.0);
-  CheckRange(&e, "wheel_right_gain", p.wheel_right_gain, 0.0, 2.0);
-  CheckRange(&e, "wheel_left_offset_mps", p.wheel_left_offset_mps, -0.1, 0.1);
-  CheckRange(&e, "wheel_right_offset_mps", p.wheel_right_offset_mps, -0.1, 0.1);
-  CheckRange(&e, "wheel_dead_band_mps", p.wheel_dead_band_mps, 0.0, 0.1);
-  CheckRange(&e, "wheel_slip_sd", p.wheel_slip_sd, 0.0, 1.0);
-  return e;
-}
 
 struct BulletBackend::Impl {
   BulletParams params;
@@ -511,8 +471,10 @@ BulletBackend::BulletBackend(const BulletParams& params,
   if (!m.model) throw InputError("bullet: no robot model");
   if (!m.model->ir || !m.model->odometry)
     throw InputError("bullet: the robot model has no IR or odometry table");
-  const BulletParamsError err = ValidateBulletParams(params);
-  if (!err.key.empty()) throw InputError("", 0, "bullet." + err.key, err.message);
+  // the ranges are checked where the parameters are read (config/bullet_config.h); these two
+  // would make the step loop meaningless.
+  EVOBALL_CHECK(params.substep_hz > 0.0 && params.solver_iterations >= 1,
+                "bullet parameters are range-checked when read (config::ReadBulletParams)");
   const auto& w = m.wp();
   if (!(w.robot.mass_kg > 0.0) || !(w.ball.mass_kg > 0.0))
     throw InputError("bullet: robot and ball masses must be positive");

@@ -96,17 +96,9 @@ struct BulletParams {
   bool rebuild_world_on_reset = false;
 };
 
-/// An out-of-range parameter: the config key that names it and why, or an empty key when valid.
-struct BulletParamsError {
-  std::string key;      ///< e.g. "substep_hz"; empty when the parameters are valid
-  std::string message;  ///< e.g. "must be in [10, 10000]"
-};
-
-/// Range-checks every parameter (the config reader reports the result at the key's line).
-BulletParamsError ValidateBulletParams(const BulletParams& params);
-
-/// Builds one bullet backend (one Bullet world; one per worker thread). Throws InputError when
-/// the parameters or the model's masses and geometry are out of range.
+/// Builds one bullet backend (one Bullet world; one per worker thread) from parameters read by
+/// config::ReadBulletParams, which checks their ranges. Throws InputError when the model's
+/// masses and geometry are out of range.
 std::unique_ptr<world::Backend> MakeBulletBackend(const BulletParams& params,
                                                   std::shared_ptr<const world::RobotModel> model);
 

@@ -213,33 +213,7 @@ TEST(BulletBackend, NoBallScene) {
   EXPECT_GT(b.observation().robot.x, 0.37);
 }
 
-TEST(BulletBackend, BadParametersAreRejectedWithTheKey) {
-  auto model = testing::MakeTestModel();
-  auto expect_key = [&](BulletParams p, const std::string& key) {
-    try {
-      MakeBulletBackend(p, model);
-      ADD_FAILURE() << "accepted bad " << key;
-    } catch (const InputError& e) {
-      EXPECT_EQ(e.key(), "bullet." + key);
-    }
-  };
-  BulletParams p;
-  p.substep_hz = 0;
-  expect_key(p, "substep_hz");
-  p = {};
-  p.ball_floor_friction = -0.1;
-  expect_key(p, "ball_floor_friction");
-  p = {};
-  p.ball_wall_restitution = 1.5;
-  expect_key(p, "ball_wall_restitution");
-  p = {};
-  p.servo_max_force_n = 0;
-  expect_key(p, "servo_max_force_n");
-  p = {};
-  p.ball_rolling_resistance = std::nan("");
-  expect_key(p, "ball_rolling_resistance");
-  EXPECT_TRUE(ValidateBulletParams(BulletParams{}).key.empty());
-
+TEST(BulletBackend, BadMassesAreRejected) {
   auto heavy = testing::MakeTestModel();
   heavy->params.ball.mass_kg = -0.057;
   EXPECT_THROW(MakeBulletBackend(BulletParams{}, heavy), InputError);
