@@ -65,8 +65,11 @@ std::shared_ptr<const world::RobotModel> MakeRobotModel(const world::WorldParams
   auto model = std::make_shared<world::RobotModel>();
   model->params = world;
   model->ir = std::make_shared<const world::IrTables>(io::ReadIrTables(paths));
-  model->odometry = std::make_shared<const world::OdometryTable>(io::ReadOdometryTable(
-      config::ResolveProjectPath(paths.odometry), world.robot.control_step_s));
+  model->odometry =
+      std::make_shared<const world::OdometryTable>(io::ReadForKey("tables.odometry", [&] {
+        return io::ReadOdometryTable(config::ResolveProjectPath(paths.odometry),
+                                     world.robot.control_step_s);
+      }));
   model->sensors = std::move(sensors);
   return model;
 }

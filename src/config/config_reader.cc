@@ -96,6 +96,10 @@ ConfigReader::ConfigReader(std::shared_ptr<Impl> impl, std::shared_ptr<void> nod
 ConfigReader ConfigReader::FromString(const std::string& text, const std::string& name) {
   auto impl = std::make_shared<Impl>();
   impl->file = name;
+  // yaml-cpp reads a NUL byte as the end of a scalar and reports a misleading escape error.
+  if (const std::size_t nul = text.find('\0'); nul != std::string::npos)
+    throw InputError(name, 1 + static_cast<int>(std::count(text.begin(), text.begin() + nul, '\n')),
+                     "", "contains a NUL byte: a config is YAML text");
   try {
     impl->root = YAML::Load(text);
   } catch (const YAML::Exception& e) {

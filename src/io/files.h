@@ -7,6 +7,8 @@
 #include <string>
 #include <string_view>
 
+#include "core/error.h"
+
 namespace evoball::io {
 
 /// The largest file ReadFile reads, bytes (4 GiB).
@@ -16,6 +18,19 @@ inline constexpr std::uintmax_t kMaxInputBytes = std::uintmax_t{4} << 30;
 /// not a regular file (a device such as /dev/zero, a pipe: they could be read forever) or is
 /// larger than kMaxInputBytes.
 std::string ReadFile(const std::string& path);
+
+/// Runs read (which loads a file a config key names) and gives an InputError about the whole
+/// file (no line, no key: it is missing, unreadable or too large) that key, e.g.
+/// "data/x.txt: key 'tables.ir_wall': cannot read file: No such file or directory".
+template <class F>
+auto ReadForKey(const std::string& key, F read) {
+  try {
+    return read();
+  } catch (const InputError& e) {
+    if (e.line() == 0 && e.key().empty()) throw InputError(e.file(), 0, key, e.message());
+    throw;
+  }
+}
 
 /// How hard WriteFileAtomic works to survive a power cut (a killed process is always safe).
 enum class Durability {

@@ -4,11 +4,13 @@
 #include <unistd.h>
 
 #include <charconv>
+#include <cstdint>
 #include <ctime>
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
 #include "core/hash.h"
+#include "core/thread_pool.h"
 #include "io/files.h"
 
 namespace evoball::io {
@@ -153,6 +155,16 @@ Provenance ParseProvenance(const std::string& text, const std::string& file) {
   get("version", &p.version);
   get("commit", &p.commit);
   get("task", &p.task);
+  // nlohmann converts any number to the field's type (wrapping -1, truncating 2.5, undefined for
+  // 1e300): the seed must be an unsigned integer and threads one a run can have.
+  if (j.contains("seed") && !j["seed"].is_number_unsigned())
+    throw InputError(file, 0, "seed", "must be an unsigned 64-bit integer");
+  if (j.contains("threads") &&
+      !(j["threads"].is_number_integer() && j["threads"].get<std::int64_t>() >= 1 &&
+        j["threads"].get<std::int64_t>() <= kMaxThreads))
+    throw InputError(
+        file, 0, "threads",
+        "must be a whole number of threads in [1, " + std::to_string(kMaxThreads) + "]");
   get("seed", &p.seed);
   get("threads", &p.threads);
   get("host", &p.host);

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <set>
@@ -147,7 +148,10 @@ StudyPlan ReadStudyPlan(const std::string& path) {
     if (!range.empty()) {
       e.Require(range.size() == 2 && range[0] <= range[1], "seed_range",
                 "must be [first, last] with first <= last");
-      for (int s = range[0]; s <= range[1]; ++s) seeds.push_back(s);
+      const std::int64_t count = std::int64_t{range[1]} - range[0] + 1;
+      e.Require(count <= kMaxStudySeeds, "seed_range",
+                fmt::format("{} seeds: an evolve block has at most {}", count, kMaxStudySeeds));
+      for (std::int64_t s = range[0]; s <= range[1]; ++s) seeds.push_back(static_cast<int>(s));
     }
     std::set<int> distinct;
     for (int s : seeds) {
@@ -217,7 +221,8 @@ StudyPlan ReadStudyPlan(const std::string& path) {
       f.ReadRequired("from", &from);
       f.ReadRequired("to", &to);
       f.ReadRequired("steps", &steps);
-      f.Require(steps >= 2, "steps", fmt::format("must be >= 2, got {}", steps));
+      f.Require(steps >= 2 && steps <= kMaxStudyLevels, "steps",
+                fmt::format("must be in [2, {}], got {}", kMaxStudyLevels, steps));
       for (int i = 0; i < steps; ++i)
         factor.values.push_back(Level(from + (to - from) * i / (steps - 1)));
     }
@@ -261,8 +266,23 @@ StudyPlan ReadStudyPlan(const std::string& path) {
   root.Require(plan.bootstrap >= 100, "bootstrap", "needs at least 100 replicates");
   root.Finish();
 
-  // levels of each condition: the factors that apply to it, crossed or one at a time.
+  // levels of each condition: the factors that apply to it, crossed or one at a time; the cells
+  // (controllers x conditions x levels) are counted before any is made.
   const std::size_t nf = plan.factors.size();
+  double cells = 0.0;
+  for (int c = 0; c < static_cast<int>(plan.conditions.size()); ++c) {
+    double levels = plan.design == "crossed" ? 1.0 : 0.0;
+    for (std::size_t f = 0; f < nf; ++f) {
+      if (!plan.Applies(static_cast<int>(f), c)) continue;
+      const double n = static_cast<double>(plan.factors[f].values.size());
+      levels = plan.design == "crossed" ? levels * n : levels + n;
+    }
+    cells += static_cast<double>(plan.controllers.size()) * std::max(levels, 1.0);
+  }
+  root.Require(
+      cells <= kMaxStudyCells, "factors",
+      fmt::format("{:.0f} cells (controllers x conditions x levels): a study has at most {}", cells,
+                  kMaxStudyCells));
   for (int c = 0; c < static_cast<int>(plan.conditions.size()); ++c) {
     std::vector<StudyLevel> levels{StudyLevel{std::vector<std::string>(nf)}};
     if (plan.design == "crossed") {

@@ -50,6 +50,13 @@ struct StudyCell {
   int level = 0;       ///< index into StudyPlan::levels[condition]
 };
 
+/// The most seeds an evolve block's seed_range gives.
+inline constexpr std::int64_t kMaxStudySeeds = 100000;
+/// The most levels a factor's from/to/steps gives.
+inline constexpr int kMaxStudyLevels = 10000;
+/// The most cells (controllers x conditions x levels) one study holds.
+inline constexpr double kMaxStudyCells = 1000000;
+
 /// A study file, parsed and expanded.
 struct StudyPlan {
   std::string file;    ///< the study file

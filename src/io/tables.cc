@@ -400,9 +400,13 @@ world::OdometryTable ReadOdometryTable(const std::string& path, double control_s
 
 world::IrTables ReadIrTables(const config::TablePaths& paths) {
   world::IrTables t;
-  t.wall = ReadIrObjectTable(config::ResolveProjectPath(paths.ir_wall));
-  t.ball = ReadIrObjectTable(config::ResolveProjectPath(paths.ir_ball));
-  t.noise = ReadIrNoiseTable(config::ResolveProjectPath(paths.ir_noise));
+  t.wall = ReadForKey("tables.ir_wall",
+                      [&] { return ReadIrObjectTable(config::ResolveProjectPath(paths.ir_wall)); });
+  t.ball = ReadForKey("tables.ir_ball",
+                      [&] { return ReadIrObjectTable(config::ResolveProjectPath(paths.ir_ball)); });
+  t.noise = ReadForKey("tables.ir_noise", [&] {
+    return ReadIrNoiseTable(config::ResolveProjectPath(paths.ir_noise));
+  });
   return t;
 }
 

@@ -85,6 +85,16 @@ TEST(ConfigReaderTest, RangeChecksNameLineKeyAndValue) {
   EXPECT_EQ(p, 0.5);
 }
 
+TEST(ConfigReaderTest, ANulByteIsRefusedAtItsLine) {
+  // was "malformed YAML: unknown escape character: h" (yaml-cpp stops a scalar at the NUL)
+  try {
+    ConfigReader::FromString(std::string("seed: 1\ntask: ball_\0homing\n", 27), "n.yaml");
+    ADD_FAILURE() << "accepted a NUL byte";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "n.yaml:2: contains a NUL byte: a config is YAML text");
+  }
+}
+
 TEST(ConfigReaderTest, MalformedYamlNamesLine) {
   try {
     ConfigReader::FromString("a: [1, 2\nb: 3\n", "bad.yaml");

@@ -111,6 +111,35 @@ TEST(ProvenanceTest, JsonRoundTripsAndHasTheKeys) {
   EXPECT_THROW(ParseProvenance("{\"version\": 3}", "provenance.json"), InputError);
 }
 
+TEST(ProvenanceTest, NumbersMustBeWholeAndInRange) {
+  Provenance p;
+  p.seed = 7;
+  p.threads = 2;
+  const std::string json = ProvenanceJson(p);
+  auto with = [&](const std::string& key, const std::string& value) {
+    std::string t = json;
+    const std::size_t at = t.find("\"" + key + "\": ");
+    const std::size_t begin = at + key.size() + 4, end = t.find(',', begin);
+    return t.replace(begin, end - begin, value);
+  };
+  auto key_of_error = [](const std::string& text) {
+    try {
+      ParseProvenance(text, "provenance.json");
+    } catch (const InputError& e) {
+      return e.key();
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(ParseProvenance(with("seed", "18446744073709551615"), "p").seed,
+            18446744073709551615ULL);
+  // a seed the run could not have had, and a thread count outside 1..256, are refused (were
+  // wrapped, truncated or, for 1e300, undefined behaviour)
+  for (const char* seed : {"-1", "2.5", "1e300", "\"3\"", "true"})
+    EXPECT_EQ(key_of_error(with("seed", seed)), "seed") << seed;
+  for (const char* threads : {"0", "-2", "2.5", "1e300", "257", "4294967297"})
+    EXPECT_EQ(key_of_error(with("threads", threads)), "threads") << threads;
+}
+
 TEST(TimeTest, IsoUtcHasTheShape) {
   const std::string t = IsoUtcNow();
   ASSERT_EQ(t.size(), 20u) << t;

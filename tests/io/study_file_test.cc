@@ -95,5 +95,31 @@ TEST_F(StudyFileTest, BadFilesNameFileLineAndKey) {
   }
 }
 
+TEST_F(StudyFileTest, SizesAreBoundedBeforeAnythingIsExpanded) {
+  // each of these ran for minutes and into gigabytes (seed_range and steps were expanded one by
+  // one, and the last int overflowed the loop) before the bounds
+  const std::pair<const char*, const char*> cases[] = {
+      {"evolve:\n  - {config: configs/ball_homing.yaml, seed_range: [0, 2147483647]}\n",
+       ":7: key 'evolve[0].seed_range': 2147483648 seeds: an evolve block has at most 100000"},
+      {"factors:\n  - {key: lut.wheel_left_gain, from: 0.5, to: 1.5, steps: 2147483647}\n",
+       ":7: key 'factors[0].steps': must be in [2, 10000], got 2147483647"},
+      {"factors:\n  - {key: lut.wheel_left_gain, from: 0.5, to: 1.5, steps: 10000}\n"
+       "  - {key: lut.wheel_right_gain, from: 0.5, to: 1.5, steps: 10000}\n",
+       "key 'factors': 1600000000 cells (controllers x conditions x levels): a study has at most "
+       "1000000"},
+  };
+  for (const auto& [tail, expect] : cases) {
+    try {
+      Read(tail);
+      ADD_FAILURE() << tail << ": no error";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(expect), std::string::npos) << tail << e.what();
+    }
+  }
+  const StudyPlan last = Read(
+      "evolve:\n  - {config: configs/ball_homing.yaml, seed_range: [2147483646, 2147483647]}\n");
+  EXPECT_EQ(last.evolve[0].seeds, (std::vector<std::uint64_t>{2147483646u, 2147483647u}));
+}
+
 }  // namespace
 }  // namespace evoball::io

@@ -79,6 +79,19 @@ TEST(IrObjectTableFile, ErrorsNameLineAndKey) {
   EXPECT_THROW(ParseIrObjectTable("evoball_odometry 1\n", "t.txt"), InputError);
 }
 
+TEST(IrTablesFiles, AMissingTableNamesItsConfigKey) {
+  config::TablePaths paths;
+  paths.ir_ball = "data/no_such_ir_ball.txt";
+  try {
+    ReadIrTables(paths);
+    ADD_FAILURE() << "read a missing table";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "data/no_such_ir_ball.txt");
+    EXPECT_EQ(e.key(), "tables.ir_ball");  // was empty: the error named only the file
+    EXPECT_NE(e.message().find("cannot read file"), std::string::npos) << e.what();
+  }
+}
+
 TEST(IrNoiseTableFile, RoundTripsAndRejectsNegativeSd) {
   world::IrNoiseTable n;
   n.sd_by_bucket = {0.002f, 0.02f, 0.03f, 0.004f};
