@@ -157,16 +157,14 @@ EVOBALL_REGISTER_COMMAND(72, [](CLI::App& app, int* exit_status) {
   CLI::App* sub = bench->add_subcommand(
       "bullet", "Bullet backend: robustness of random trials, control steps per second");
   auto opt = std::make_shared<BenchBulletOptions>();
-  sub->add_option("--trials", opt->trials, "random trials (default 10000)")
-      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--trials", opt->trials, "random trials (default 10000)")->check(NonNegative());
   sub->add_option("--steps", opt->steps, "control steps per trial (default 50)")
-      ->check(CLI::NonNegativeNumber);
-  sub->add_option("--threads", opt->threads, "worker threads (default 1)")
-      ->check(CLI::PositiveNumber);
+      ->check(NonNegative());
+  sub->add_option("--threads", opt->threads, "worker threads (default 1)")->check(Positive());
   sub->add_option("--seed", opt->seed, "run seed (default 1)")->check(Unsigned64());
   sub->add_option("--speed-steps", opt->speed_steps,
                   "steps of each speed scenario, 0 to skip (default 2000)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(NonNegative());
   sub->add_option("--config", opt->config, "a YAML file whose `bullet:` section is used");
   sub->add_option("--set", opt->sets, "override, e.g. --set bullet.substep_hz=480");
   sub->add_option("--tables", opt->tables,

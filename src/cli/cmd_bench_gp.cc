@@ -102,11 +102,9 @@ EVOBALL_REGISTER_COMMAND(900, [](CLI::App& app, int* exit_status) {
   CLI::App* sub = bench->add_subcommand(
       "gp", "GP engine: controller evaluations/s and classifier node evaluations/s (one core)");
   sub->add_option("--repetitions", opts->repetitions, "Repetitions (the median is printed)")
-      ->check(CLI::PositiveNumber);
-  sub->add_option("--seconds", opts->seconds, "CPU seconds per repetition")
-      ->check(CLI::PositiveNumber);
-  sub->add_option("--images", opts->images, "Images in the classifier batch")
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
+  sub->add_option("--seconds", opts->seconds, "CPU seconds per repetition")->check(Positive());
+  sub->add_option("--images", opts->images, "Images in the classifier batch")->check(Positive());
   sub->final_callback([opts, exit_status] { *exit_status = RunBenchGp(*opts); });
 });
 

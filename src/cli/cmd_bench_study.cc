@@ -135,10 +135,9 @@ EVOBALL_REGISTER_COMMAND(74, [](CLI::App& app, int* exit_status) {
       "study", "A whole `evoball study`: wall and CPU time, control steps per second per core");
   auto opt = std::make_shared<BenchStudyOptions>();
   sub->add_option("STUDY", opt->study, "study file (default configs/studies/homing_transfer.yaml)");
-  sub->add_option("--repeats", opt->repeats, "runs of the study (default 5)")
-      ->check(CLI::PositiveNumber);
+  sub->add_option("--repeats", opt->repeats, "runs of the study (default 5)")->check(Positive());
   sub->add_option("--threads", opt->threads, "--threads of each run (default 2)")
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
   sub->final_callback([opt, exit_status] { Run(*opt, exit_status); });
 });
 

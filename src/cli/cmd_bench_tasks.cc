@@ -138,10 +138,10 @@ EVOBALL_REGISTER_COMMAND(910, [](CLI::App& app, int* exit_status) {
       "tasks", "Control steps/s (GP controller, plain scene) and seconds per homing run");
   sub->add_option("--config", opts->config, "Robot-task config (default configs/ball_homing.yaml)");
   sub->add_option("--steps", opts->steps, "Control steps per throughput measurement")
-      ->check(CLI::PositiveNumber);
-  sub->add_option("--runs", opts->runs, "Whole evolutions to time")->check(CLI::PositiveNumber);
+      ->check(Positive());
+  sub->add_option("--runs", opts->runs, "Whole evolutions to time")->check(Positive());
   sub->add_option("--repetitions", opts->repetitions, "Repetitions of each throughput figure")
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
   sub->final_callback([opts, exit_status] { *exit_status = RunBenchTasks(*opts); });
 });
 

@@ -90,6 +90,7 @@ EVOBALL_REGISTER_COMMAND(55, [](CLI::App& app, int* exit_status) {
   sub->add_option("--fit-samples", o->fit_samples,
                   "fit the IR model to DIR/khepera-wall.sample and DIR/khepera-cylinder.sample");
   sub->add_option("--cylinder-radius-mm", o->cylinder_radius_mm, "radius of the sampled cylinder")
+      ->check(Positive())
       ->capture_default_str();
   sub->add_option("--write-model", o->write_model, "with --fit-samples: write the fitted YAML");
   sub->final_callback([sub, o, exit_status] {

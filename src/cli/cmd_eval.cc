@@ -123,7 +123,7 @@ EVOBALL_REGISTER_COMMAND(30, [](CLI::App& app, int* exit_status) {
   sub->add_option("--backend", opts->backend, "Override the config's backend: lut or bullet")
       ->check(CLI::IsMember({"lut", "bullet"}));
   sub->add_option("--trials", opts->repeats, "Repeats of every start (overrides trials.repeats)")
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
   sub->add_option("--seed", opts->seed, "Run seed the trial seeds are derived from")
       ->check(Unsigned64());
   sub->add_option("--out,-o", opts->out, "Output folder (default runs/eval-<task>-<time>)")

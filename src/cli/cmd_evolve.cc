@@ -180,7 +180,7 @@ EVOBALL_REGISTER_COMMAND(10, [](CLI::App& app, int* exit_status) {
       ->check(CLI::IsMember({"local", "mpi"}));
   sub->add_option("--mpi-timeout-s", options->mpi_timeout_s,
                   "With --islands mpi: seconds a rank may stay silent before the run ends")
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
   resume->excludes(out);
   resume->excludes(force);
   sub->final_callback([options, seed, out, exit_status] {

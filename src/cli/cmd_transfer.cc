@@ -360,7 +360,7 @@ EVOBALL_REGISTER_COMMAND(40, [](CLI::App& app, int* exit_status) {
   sub->add_option("--to", o->to, "Backend they are carried to (default bullet)");
   sub->add_option("--trials", o->repeats,
                   "Repeats per start state (default: the config's trials.repeats)")
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
   sub->add_option("--seed", o->seed, "Run seed the trial seeds derive from (default: config)")
       ->check(Unsigned64());
   sub->add_option("--out", o->out, "Results folder (default runs/transfer-<task>-<time>)")

@@ -5,6 +5,8 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <functional>
 #include <string>
 #include <vector>
@@ -22,6 +24,14 @@ struct CommandEntry {
 
 /// All registered commands.
 std::vector<CommandEntry>& CommandRegistry();
+
+/// The description at the top of `evoball --help`.
+inline constexpr const char* kAppDescription =
+    "evoball: evolutionary robotics for a Khepera playing robot football";
+
+/// Adds --version and every registered command (in their order) to app; a command's callback
+/// writes *exit_status. main.cc parses the result; so does the argv fuzz target.
+void SetUpApp(CLI::App& app, int* exit_status);
 
 /// Registers a command at static-initialisation time.
 struct CommandRegistrar {
@@ -58,6 +68,33 @@ inline CLI::Validator Unsigned64() {
         return "";
       },
       "UINT");
+}
+
+/// A CLI11 check of a number flag that must be > 0 (CLI11's PositiveNumber says "not in range
+/// 0.000000 to" and the 309 digits of the largest double). Help shows the type as INT:POSITIVE.
+inline CLI::Validator Positive() {
+  return CLI::Validator(
+      [](std::string& value) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(value.c_str(), &end);
+        if (value.empty() || end != value.c_str() + value.size() || !std::isfinite(v) || v <= 0)
+          return "expected a number > 0, got '" + value + "'";
+        return "";
+      },
+      "POSITIVE");
+}
+
+/// As Positive, for >= 0 (help: NONNEGATIVE).
+inline CLI::Validator NonNegative() {
+  return CLI::Validator(
+      [](std::string& value) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(value.c_str(), &end);
+        if (value.empty() || end != value.c_str() + value.size() || !std::isfinite(v) || v < 0)
+          return "expected a number >= 0, got '" + value + "'";
+        return "";
+      },
+      "NONNEGATIVE");
 }
 
 /// A CLI11 check of an output path flag (`--out`): an empty value is refused (it would write to a

@@ -3,36 +3,21 @@
 #include <fmt/core.h>
 
 #include <CLI/CLI.hpp>
-#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
 
-#include "cli/build_info.h"
 #include "cli/command.h"
 #include "config/gp_config.h"
 #include "core/error.h"
 
 namespace evoball::cli {
-
-std::vector<CommandEntry>& CommandRegistry() {
-  static std::vector<CommandEntry> registry;
-  return registry;
-}
-
 namespace {
 
 int Main(int argc, char** argv) {
-  CLI::App app{"evoball: evolutionary robotics for a Khepera playing robot football"};
-  app.require_subcommand(0, 1);
-  app.set_version_flag("--version", [] {
-    return fmt::format("evoball {} (commit {})", BuildVersion(), BuildCommit());
-  });
-  auto& registry = CommandRegistry();
-  std::stable_sort(registry.begin(), registry.end(),
-                   [](const CommandEntry& a, const CommandEntry& b) { return a.order < b.order; });
+  CLI::App app{kAppDescription};
   int exit_status = 0;
-  for (const auto& entry : registry) entry.setup(app, &exit_status);
+  SetUpApp(app, &exit_status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

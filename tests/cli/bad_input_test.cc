@@ -162,6 +162,16 @@ TEST_F(BadInputTest, FlagsOutOfRangeNameTheFlag) {
           {{"sensor", "characterise", "ball_detector", "--dataset", dir_ / "none", "--out",
             out + "/t.yaml", "--min-bucket", "0"},
            {"--min-bucket", "got 0"}},
+          // were accepted (exit 0, tables written) before the flag had a check
+          {{"calibrate", "--out", out, "--cylinder-radius-mm", "nan"},
+           {"--cylinder-radius-mm", "expected a number > 0, got 'nan'"}},
+          {{"calibrate", "--out", out, "--cylinder-radius-mm", "-5"},
+           {"--cylinder-radius-mm", "got '-5'"}},
+          // said "not in range 0.000000 to" and the 309 digits of the largest double
+          {{"eval", kController, "--config", kHoming, "--out", out, "--trials", "0"},
+           {"--trials: expected a number > 0, got '0'"}},
+          {{"evolve", kHoming, "--out", out, "--mpi-timeout-s", "-1"},
+           {"--mpi-timeout-s: expected a number > 0, got '-1'"}},
       },
       out);
 }
