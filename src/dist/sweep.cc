@@ -5,11 +5,15 @@
 #include <sys/wait.h>
 
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
+#include "config/archive.h"
 #include "config/config_reader.h"
 #include "core/error.h"
 #include "core/thread_pool.h"
@@ -24,6 +28,29 @@ namespace evoball::dist {
 namespace {
 
 constexpr double kSchedulerTimeout_s = 7 * 24 * 3600.0;  // jobs may run for days
+
+// SWEEP.yaml as written (docs/cli.md, `evoball sweep`), before the plan expands it into jobs.
+struct SweepFile {
+  std::string out;                    // root folder of the sweep
+  std::vector<std::string> configs;   // experiment configs
+  std::vector<int> seeds;             // run seeds, or
+  std::vector<int> seed_range;        // [first, last]
+  std::vector<std::string> backends;  // lut and/or bullet (none: each config's own)
+  std::vector<std::string> sets;      // --set overrides for every run
+  int threads = 1;                    // threads per run
+};
+
+// The keys of SWEEP.yaml (config/archive.h); ReadSweepPlan checks the values once all are read.
+template <class Archive>
+void Serialize(Archive* a, SweepFile* f) {
+  a->RequiredField("out", &f->out);
+  a->RequiredField("configs", &f->configs);
+  a->Field("seeds", &f->seeds);
+  a->Field("seed_range", &f->seed_range);
+  a->Field("backends", &f->backends);
+  a->Field("sets", &f->sets);
+  a->Field("threads", &f->threads);
+}
 
 std::string Stem(const std::string& path) { return std::filesystem::path(path).stem().string(); }
 
@@ -95,17 +122,18 @@ void WriteSweepCsv(const SweepPlan& plan, const std::vector<SweepOutcome>& outco
 
 SweepPlan ReadSweepPlan(const std::string& path) {
   config::ConfigReader root = config::ConfigReader::FromFile(path);
-  SweepPlan plan;
-  std::vector<std::string> configs, backends;
-  std::vector<int> seeds, seed_range;
-  root.ReadRequired("out", &plan.out);
-  root.ReadRequired("configs", &configs);
-  root.Read("seeds", &seeds);
-  root.Read("seed_range", &seed_range);
-  root.Read("backends", &backends);
-  root.Read("sets", &plan.sets);
-  root.Read("threads", &plan.threads);
+  SweepFile file;
+  config::ReadArchive archive(&root);
+  Serialize(&archive, &file);
   root.Finish();
+  SweepPlan plan;
+  plan.out = file.out;
+  plan.sets = file.sets;
+  plan.threads = file.threads;
+  const std::vector<std::string>& configs = file.configs;
+  std::vector<std::string>& backends = file.backends;
+  std::vector<int>& seeds = file.seeds;
+  const std::vector<int>& seed_range = file.seed_range;
   root.Require(!configs.empty(), "configs", "needs at least one config");
   root.Require(plan.threads >= 1 && plan.threads <= kMaxThreads, "threads",
                "must be between 1 and " + std::to_string(kMaxThreads));
@@ -113,7 +141,11 @@ SweepPlan ReadSweepPlan(const std::string& path) {
     root.Require(seeds.empty(), "seed_range", "give seeds or seed_range, not both");
     root.Require(seed_range.size() == 2 && seed_range[0] >= 0 && seed_range[0] <= seed_range[1],
                  "seed_range", "must be [first, last] with 0 <= first <= last");
-    for (int s = seed_range[0]; s <= seed_range[1]; ++s) seeds.push_back(s);
+    const std::int64_t count = std::int64_t{seed_range[1]} - seed_range[0] + 1;
+    root.Require(count <= kMaxSweepRuns, "seed_range",
+                 fmt::format("{} seeds: a sweep has at most {} runs", count, kMaxSweepRuns));
+    for (std::int64_t s = seed_range[0]; s <= seed_range[1]; ++s)
+      seeds.push_back(static_cast<int>(s));
   }
   root.Require(!seeds.empty(), "seeds", "needs seeds or seed_range");
   for (int s : seeds) root.Require(s >= 0, "seeds", "seeds must be non-negative");
@@ -121,6 +153,12 @@ SweepPlan ReadSweepPlan(const std::string& path) {
     root.Require(b == "lut" || b == "bullet", "backends",
                  "backends are lut or bullet, not '" + b + "'");
   if (backends.empty()) backends.push_back("");
+  const std::int64_t runs = static_cast<std::int64_t>(configs.size()) *
+                            static_cast<std::int64_t>(backends.size()) *
+                            static_cast<std::int64_t>(seeds.size());
+  root.Require(runs <= kMaxSweepRuns, "seeds",
+               fmt::format("{} configs x {} backends x {} seeds = {} runs: a sweep has at most {}",
+                           configs.size(), backends.size(), seeds.size(), runs, kMaxSweepRuns));
   for (const auto& c : configs) {
     if (!io::FileExists(c)) root.Fail("configs", "no such config file '" + c + "'");
     for (const auto& b : backends)

@@ -21,6 +21,9 @@ struct SweepJob {
   std::string folder;      ///< its run folder
 };
 
+/// The most runs one sweep holds (configs x backends x seeds).
+inline constexpr std::int64_t kMaxSweepRuns = 100000;
+
 /// A parsed SWEEP.yaml.
 struct SweepPlan {
   std::string out;                ///< root folder of the sweep
