@@ -10,6 +10,7 @@
 
 #include "config/bullet_config.h"
 #include "config/config_reader.h"
+#include "config/dataset_config.h"
 #include "config/gp_config.h"
 #include "config/lut_config.h"
 #include "config/render_config.h"
@@ -92,7 +93,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   fuzz::Accepts([&] {
     ConfigReader root = ConfigReader::FromString(text, "dataset.yaml");
-    (void)evoball::io::ReadDatasetConfig(root);
+    (void)evoball::config::ReadDatasetConfig(root);
   });
   fuzz::Accepts([&] {
     ConfigReader root = ConfigReader::FromString(text, "train.yaml");

@@ -1,6 +1,7 @@
 // Writes the seed inputs that no shipped file provides (docs/fuzzing.md): a
 // checkpoint of the checkpoint target's run, trees in every language of the S-expression target,
-// a packed small dataset, trajectories, motion logs and a study cell file. Usage (from the
+// a packed small dataset, trajectories, motion logs, a study cell file, import CSVs and PNG
+// strips of that dataset, a provenance.json and command lines. Usage (from the
 // project root, as tools/fuzz runs it): fuzz_make_seeds OUT_DIR; writes OUT_DIR/TARGET/NAME.
 
 #include <algorithm>
@@ -23,9 +24,11 @@
 #include "gp/operators.h"
 #include "gp/sexpr.h"
 #include "io/checkpoint.h"
+#include "io/dataset_import.h"
 #include "io/dataset_io.h"
 #include "io/files.h"
 #include "io/motion_logs.h"
+#include "io/run_folder.h"
 #include "io/study_file.h"
 #include "io/tables.h"
 #include "io/trajectory.h"
@@ -112,6 +115,65 @@ void Dataset() {
   std::sort(files.begin(), files.end());
   Write("dataset", "small.pack", fuzz::Pack(files));
   fs::remove_all(dir);
+  // dataset_import: byte 0 even, an import CSV; odd, the labels of the target's two PNG strips.
+  Write("dataset_import", "small.csv", std::string(1, '\0') + io::ExportDatasetCsv(d, 16));
+  const std::string labels = io::ExportDatasetCsv(d, 16, false);
+  std::size_t end = 0;
+  for (int line = 0; line < 3; ++line) end = labels.find('\n', end) + 1;
+  Write("dataset_import", "two_labels.csv", std::string(1, '\1') + labels.substr(0, end));
+  // png: byte 0 the label rows, then strips of each width.
+  for (int pixels : {16, 32, 64})
+    for (int rows : {1, 3}) {
+      std::vector<std::uint8_t> strips(static_cast<std::size_t>(pixels * rows));
+      for (std::size_t p = 0; p < strips.size(); ++p)
+        strips[p] = static_cast<std::uint8_t>((p * 29) % 256);
+      Write("png", "strips" + std::to_string(pixels) + "x" + std::to_string(rows) + ".png",
+            std::string(1, static_cast<char>(rows)) + io::StripsPng(strips, pixels));
+    }
+}
+
+void ProvenanceFiles() {
+  io::Provenance p;
+  p.version = "0.1.0";
+  p.commit = "abc1234";
+  p.task = "ball_homing";
+  p.seed = 3;
+  p.threads = 2;
+  p.host = "fuzz";
+  p.command_line = {"evoball", "evolve", "configs/ball_homing.yaml", "--seed", "3"};
+  p.start_time = "2026-12-13T09:49:22Z";
+  p.status = "interrupted";
+  p.resumed_at = {"2026-12-13T10:00:00Z"};
+  p.resume_command_lines = {{"evoball", "evolve", "--resume", "runs/h"}};
+  p.randomise = {"bullet.ball_floor_friction ~ uniform(0.2, 0.6)"};
+  p.inputs = {{"tables.ir_wall", "data/ir_wall.txt", "0123456789abcdef"}};
+  Write("provenance", "interrupted.json", io::ProvenanceJson(p));
+  p.end_time = "2026-12-13T10:30:00Z";
+  p.status = "finished";
+  p.randomise.clear();
+  p.inputs.clear();
+  Write("provenance", "finished.json", io::ProvenanceJson(p));
+}
+
+// argv after "evoball", one argument per line: the commands of docs/cli.md.
+void CommandLines() {
+  const std::vector<std::pair<std::string, std::string>> lines = {
+      {"evolve",
+       "evolve\nconfigs/ball_homing.yaml\n--seed\n3\n--threads\n2\n--out\nruns/h\n--force"},
+      {"evolve_set", "evolve\nconfigs/bench/multiplexer6.yaml\n--set\ngp.population=500\n-q"},
+      {"resume", "evolve\n--resume\nruns/h\n--threads\n1"},
+      {"eval", "eval\nruns/h/best.sexpr\n--config\nruns/h/config.yaml\n--seed\n4"},
+      {"render", "render\n--pose\n0.4,0.35,90\n--spin-dps\n30\n--out\nstrip.png"},
+      {"dataset", "dataset\nconfigs/datasets/default.yaml\n--out\ndata/ds\n--threads\n2"},
+      {"import", "dataset\nimport\n--csv\nstrips.csv\n--out\nds\n--seed\n5"},
+      {"sensor", "sensor\ncharacterise\nball_detector\n--bins\n8\n--alpha\n0.05"},
+      {"study", "study\nconfigs/studies/homing_transfer.yaml\n--out\nstudy\n--resume"},
+      {"sweep", "sweep\nsweep.yaml\n--out\nsweeps/s"},
+      {"bench", "bench\ngp\n--repetitions\n5"},
+      {"version", "--version"},
+      {"help", "evolve\n--help"},
+  };
+  for (const auto& [name, text] : lines) Write("cli", name + ".txt", text);
 }
 
 void Trajectories() {
@@ -208,6 +270,8 @@ int main(int argc, char** argv) {
     Trajectories();
     MotionLogs();
     StudyCell();
+    ProvenanceFiles();
+    CommandLines();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fuzz_make_seeds: %s\n", e.what());
     return 1;
