@@ -373,17 +373,20 @@ void ApplyResponse(const CameraParams& camera, const Lighting& lighting,
   std::array<std::uint8_t, kMaxPixels> grey{};
   const double scale =
       255.0 * camera.gain * lighting.level * integration_s / camera.reference_integration_s;
+  const bool noise = camera.noise_sd > 0.0;
+  const bool knee = camera.response_knee < 255.0;
   for (int p = 0; p < full; ++p) {
     double v = scale * out->irradiance[p] * prnu[p];
-    if (camera.noise_sd > 0.0) v += camera.noise_sd * rng.Normal();
-    v = ResponseCurve(camera, v);
+    if (noise) v += camera.noise_sd * rng.Normal();
+    if (knee) v = ResponseCurve(camera, v);
     // round half to even (as std::nearbyint in the default mode, without its libm call)
     constexpr double kRound = 0x1.8p52;
     grey[p] = static_cast<std::uint8_t>((std::clamp(v, 0.0, 255.0) + kRound) - kRound);
   }
   const int n = camera.output_pixels;
   out->pixels.resize(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) out->pixels[i] = grey[SubsampledSource(i, full, n)];
+  const int k = full / n;
+  for (int i = 0; i < n; ++i) out->pixels[i] = grey[i * k + k / 2];
 }
 
 double OverheadLight(const SceneAppearance& appearance, double nz) noexcept {

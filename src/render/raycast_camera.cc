@@ -19,6 +19,7 @@
 #include <cmath>
 #include <vector>
 
+#include "core/error.h"
 #include "render/camera_model.h"
 #include "render/view_camera.h"
 
@@ -30,6 +31,7 @@ constexpr int kBallGrid = 3;     // shading grid of the impostor (cells per side
 constexpr int kBallSide = kBallGrid + 1;
 constexpr int kDiscTexels = 512;  // alpha texture of the impostor
 constexpr int kCoverageRows = 64;
+constexpr int kMaxRows = 64;  // rows a camera may have (ValidateCamera)
 
 // A colour as the GL pipeline stores it (single precision).
 double AsFloat(double v) { return static_cast<double>(static_cast<float>(v)); }
@@ -62,6 +64,7 @@ struct Impostor {
   double du = 0.0, dv = 0.0;                  // e1.z, e2.z in disc radii
   double k = 0.0;                             // (disc centre - camera) . axis
   double reach2 = 0.0;  // squared distance (times a margin) within which a column plane meets it
+  int row_lo = 0, row_hi = 0;  // rows [row_lo, row_hi) whose rays can meet it (a superset)
   std::array<double, kBallSide * kBallSide> grey{};  // vertex colours, row-major in v
 };
 
@@ -93,6 +96,7 @@ class RaycastCamera final : public ViewCamera {
     ball_grey_ = Grey(camera_, appearance_.ball);
     background_ = AsFloat(Grey(camera_, appearance_.background));
     rows_ = optics_.rows;
+    EVOBALL_CHECK(rows_ >= 1 && rows_ <= kMaxRows, "ray caster: rows must be in [1, 64]");
     columns_ = optics_.columns;
     prefix_.assign(static_cast<std::size_t>(rows_) + 1, 0.0);
     for (int r = 0; r < rows_; ++r) prefix_[r + 1] = prefix_[r] + optics_.row_weight[r];
@@ -107,6 +111,14 @@ class RaycastCamera final : public ViewCamera {
         row_tan_[r] = optics_.tan_half_v * (-1.0 + (2.0 * (r + shift.y()) + 1.0) / rows_);
     }
     column_sum_.resize(static_cast<std::size_t>(columns_));
+    double widest = 0.0;
+    for (double tc : column_tan_) widest = std::max(widest, std::abs(tc));
+    column_stretch_ = std::sqrt(1.0 + widest * widest) * (1.0 + 1e-9);
+    grid_inner_ = std::hypot(1.0 / kBallGrid, 1.0 / kBallGrid);
+    for (int gj = 0; gj < kBallSide; ++gj)
+      for (int gi = 0; gi < kBallSide; ++gi)
+        grid_len_[gj * kBallSide + gi] =
+            std::hypot(-1.0 + 2.0 * gi / kBallGrid, -1.0 + 2.0 * gj / kBallGrid);
   }
 
   void Coverage(const Pose2& robot, const Vec2* ball, SceneObject object, double half_height_deg,
@@ -229,6 +241,16 @@ class RaycastCamera final : public ViewCamera {
     const Eye eye = EyeOf(cam);
     const double cx = eye.x, cy = eye.y, ch = eye.z;
     const double* w = prefix_.data();
+    double* az_tr = row_az_.data();
+    double* du_tr = row_du_.data();
+    double* dv_tr = row_dv_.data();
+    if (imp.visible) {
+      for (int r = 0; r < rows_; ++r) {
+        az_tr[r] = imp.axis.z() * row_tan_[r];
+        du_tr[r] = imp.du * row_tan_[r];
+        dv_tr[r] = imp.dv * row_tan_[r];
+      }
+    }
     for (int col = 0; col < columns_; ++col) {
       const double tc = column_tan_[col];
       const double dx = eye.c + tc * eye.s, dy = eye.s - tc * eye.c;
@@ -246,9 +268,9 @@ class RaycastCamera final : public ViewCamera {
       }
       if (imp.visible && ColumnMeetsBall(imp, cx, cy, dx, dy)) {
         const BallColumn bc = BallColumnOf(imp, dx, dy);
-        for (int r = 0; r < rows_; ++r) {
+        for (int r = imp.row_lo; r < imp.row_hi; ++r) {
           double depth = 0.0, grey = 0.0;
-          if (BallSample(imp, bc, row_tan_[r], &depth, &grey))
+          if (BallSampleAt(imp, bc, az_tr[r], du_tr[r], dv_tr[r], &depth, &grey))
             sum += optics_.row_weight[r] * (grey - SceneGrey(e, r, kb, kg, kt));
         }
       }
@@ -279,7 +301,7 @@ class RaycastCamera final : public ViewCamera {
       for (int r = 0; r < rows_; ++r) {
         const double tr = row_tan_[r];
         double depth = 0.0, grey = 0.0, f = 1.0;
-        if (ball && BallSample(imp, bc, tr, &depth, &grey)) {
+        if (ball && r >= imp.row_lo && r < imp.row_hi && BallSample(imp, bc, tr, &depth, &grey)) {
           f = PatchFactor(lighting, origin + depth * dir);
         } else {
           grey = SceneGrey(e, r, kb, kg, kt);
@@ -311,13 +333,12 @@ class RaycastCamera final : public ViewCamera {
     // the radius, clamped at the rim). On the 3 x 3 grid the radii take two values (the four
     // inner vertices, and the rest at or beyond the rim): two sines and cosines serve all 16.
     static_assert(kBallGrid == 3);
-    const double inner = std::hypot(1.0 / kBallGrid, 1.0 / kBallGrid);
-    const double cos_in = std::cos(inner * cap), sin_in = std::sin(inner * cap);
+    const double cos_in = std::cos(grid_inner_ * cap), sin_in = std::sin(grid_inner_ * cap);
     const double cos_rim = std::cos(cap), sin_rim = std::sin(cap);
     for (int gj = 0; gj < kBallSide; ++gj) {
       for (int gi = 0; gi < kBallSide; ++gi) {
         const double u = -1.0 + 2.0 * gi / kBallGrid, v = -1.0 + 2.0 * gj / kBallGrid;
-        const double len = std::hypot(u, v);
+        const double len = grid_len_[gj * kBallSide + gi];
         const bool rim = len >= 1.0;
         const double ca = rim ? cos_rim : cos_in, sa = rim ? sin_rim : sin_in;
         const double nz = ca * axis.z() + sa / len * (u * e1.z() + v * e2.z());
@@ -341,7 +362,38 @@ class RaycastCamera final : public ViewCamera {
     // margin) from the centre misses it.
     const double reach = 1.01 * world_.ball.radius_m;
     imp.reach2 = reach * reach;
+    RowsNearBall(cam, disc, &imp);
     return imp;
+  }
+
+  // Bounds the rows whose rays can meet the impostor. Its kept texels lie within 1/362 of the
+  // disc's radius beyond the tangent circle, so inside the cone about the ball's direction of
+  // half-angle a, sin a = 1.02 r / d; a ray within a of that direction has an elevation within a
+  // of the direction's elevation e, and a row of tan tr in a column of tan tc has the elevation
+  // atan(tr / sqrt(1 + tc^2)). Rows outside those bounds (with a margin) cannot hit.
+  void RowsNearBall(const CameraPlacement& cam, const BallDisc& disc,
+                    Impostor* imp) const noexcept {
+    imp->row_lo = 0;
+    imp->row_hi = rows_;
+    const Vec3 rel = disc.centre - cam.position;
+    const double h = std::hypot(rel.x(), rel.y());
+    const double d2 = rel.squaredNorm();
+    const double r = 1.02 * world_.ball.radius_m;
+    if (!(h > 1e-9) || !(d2 > 4.0 * r * r)) return;
+    const double te = rel.z() / h;
+    const double ta = r / std::sqrt(d2 - r * r);
+    constexpr double kMargin = 1e-3;
+    const double top_den = 1.0 - te * ta, bot_den = 1.0 + te * ta;
+    if (top_den > 0.1) {
+      const double top = (te + ta) / top_den;
+      const double limit = (top > 0.0 ? top * column_stretch_ : top) + kMargin;
+      while (imp->row_hi > 0 && row_tan_[imp->row_hi - 1] > limit) --imp->row_hi;
+    }
+    if (bot_den > 0.1) {
+      const double bot = (te - ta) / bot_den;
+      const double limit = (bot < 0.0 ? bot * column_stretch_ : bot) - kMargin;
+      while (imp->row_lo < imp->row_hi && row_tan_[imp->row_lo] < limit) ++imp->row_lo;
+    }
   }
 
   // Whether the vertical plane of a column (horizontal direction dx, dy) passes near the ball.
@@ -362,12 +414,19 @@ class RaycastCamera final : public ViewCamera {
 
   static bool BallSample(const Impostor& imp, const BallColumn& col, double tr, double* depth,
                          double* grey) noexcept {
-    const double den = -(col.axis + imp.axis.z() * tr);
+    return BallSampleAt(imp, col, imp.axis.z() * tr, imp.du * tr, imp.dv * tr, depth, grey);
+  }
+
+  // BallSample with the row's products axis.z tr, du tr and dv tr given (the same for every
+  // column of a view).
+  static bool BallSampleAt(const Impostor& imp, const BallColumn& col, double az_tr, double du_tr,
+                           double dv_tr, double* depth, double* grey) noexcept {
+    const double den = -(col.axis + az_tr);
     if (!(den > 0.0)) return false;
     const double s = -imp.k / den;
     if (!(s >= kNear)) return false;
-    const double u = imp.u0 + s * (col.u + imp.du * tr);
-    const double v = imp.v0 + s * (col.v + imp.dv * tr);
+    const double u = imp.u0 + s * (col.u + du_tr);
+    const double v = imp.v0 + s * (col.v + dv_tr);
     if (!(std::abs(u) <= 1.0 && std::abs(v) <= 1.0)) return false;
     // nearest texel of the alpha disc: kept when its centre is inside the circle (surely so well
     // inside it: a texel's centre is within 1/362 of the radius from any of its points).
@@ -403,6 +462,11 @@ class RaycastCamera final : public ViewCamera {
   double row_scale_ = 0.0, row_offset_ = 0.0;
   std::vector<double> column_tan_, row_tan_;  // sample directions (optics_, shifted)
   std::vector<double> column_sum_;
+  std::array<double, kMaxRows> row_az_{}, row_du_{},
+      row_dv_{};                 // a view's row products (BallSampleAt)
+  double column_stretch_ = 1.0;  // sqrt(1 + tc^2) of the widest column, a little over
+  double grid_inner_ = 0.0;      // radius of the impostor grid's inner vertices (disc radii)
+  std::array<double, kBallSide * kBallSide> grid_len_{};  // radius of each grid vertex
 };
 
 }  // namespace
