@@ -1,32 +1,32 @@
 #!/bin/bash
 # Re-runs docs/results/pixel-vs-virtual: 8 seeds of ball homing with virtual-sensor (Lee) and
 # pixel-level controllers at the same GP budget (configs/ball_homing.yaml and
-# configs/pixel/ball_homing.yaml: population 30, 50 steady-state generations), the summary table,
-# the fitness-curve figure, and the two studies (fresh trials in lut, transfer to bullet with the
-# OSMesa camera and motion blur), then the monolithic push-to-goal studies. Usage:
+# configs/pixel/ball_homing.yaml: population 30, 50 steady-state generations), evolved by the two
+# homing studies, which test them on fresh trials in lut and in bullet with the OSMesa camera and
+# motion blur; the summary table and the fitness-curve figure from the studies' runs; then the
+# monolithic push-to-goal studies. Usage:
 # EVOBALL=build/ci/src/cli/evoball run.sh [RUNS_DIR]
 set -euo pipefail
 E=${EVOBALL:-evoball}
 RUNS=${1:-runs/pixel-vs-virtual}
 HERE=docs/results/pixel-vs-virtual
 mkdir -p "$RUNS" "$HERE/controllers"
+# Homing: the two studies evolve their own eight runs each (`evolve:` blocks, seeds 1-8), then
+# test the best-of-runs on fresh trials in lut and in bullet.
+for side in virtual pixel; do
+  nice "$E" study "configs/studies/${side}_homing.yaml" --out "$RUNS/study-$side" --threads 2
+  mkdir -p "$HERE/study-$side"
+  cp "$RUNS/study-$side"/{summary.md,summary.json,cells.csv,trials.csv} "$HERE/study-$side/"
+done
 for s in 1 2 3 4 5 6 7 8; do
-  for lang in lee pixel; do
-    cfg=configs/ball_homing.yaml
-    [ "$lang" = pixel ] && cfg=configs/pixel/ball_homing.yaml
-    out="$RUNS/homing-$lang-s$s"
-    nice "$E" evolve "$cfg" --seed "$s" --threads 2 --out "$out" --force --quiet > "$out.log" 2>&1
-    cp "$out/best_primitive.txt" "$HERE/controllers/homing-$lang-s$s.txt"
-  done
+  cp "$RUNS/study-virtual/runs/homing-lee/s$s/best_primitive.txt" "$HERE/controllers/homing-lee-s$s.txt"
+  cp "$RUNS/study-pixel/runs/homing-pixel/s$s/best_primitive.txt" "$HERE/controllers/homing-pixel-s$s.txt"
 done
-/usr/bin/python3 "$HERE/summarise.py" "$RUNS" > "$HERE/runs.md"
+/usr/bin/python3 "$HERE/summarise.py" "$RUNS/study-virtual" "$RUNS/study-pixel" > "$HERE/runs.md"
 /usr/bin/python3 tools/plot_run.py fitness \
-  --group "virtual sensors (Lee):$(ls -d "$RUNS"/homing-lee-s? | paste -sd,)" \
-  --group "pixel-level:$(ls -d "$RUNS"/homing-pixel-s? | paste -sd,)" --max 200 \
+  --group "virtual sensors (Lee):$(ls -d "$RUNS"/study-virtual/runs/homing-lee/s? | paste -sd,)" \
+  --group "pixel-level:$(ls -d "$RUNS"/study-pixel/runs/homing-pixel/s? | paste -sd,)" --max 200 \
   --title "Ball homing on lut, 8 seeds each: best and mean fitness" -o "$HERE/homing_fitness.png"
-for side in pixel virtual; do
-  nice "$E" study "configs/studies/${side}_homing.yaml" --out "$HERE/study-$side" --threads 2
-done
 # Monolithic push-to-goal: the two studies evolve their own eight runs each (a quarter of the
 # configs' budget: gp.generations 25), then test them on fresh trials in lut and in bullet.
 for side in pixel virtual; do

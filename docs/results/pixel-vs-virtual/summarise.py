@@ -1,9 +1,12 @@
 #!/usr/bin/python3
 """Summarises the pixel-vs-virtual homing runs: per run, the evaluations (cumulative, from
 stats.csv) until the evolution best first reached a fitness, the final evolution best, the
-held-out line `evoball evolve` prints (24 fresh trials of the best of run) and its size.
+held-out line `evoball evolve` writes to the run's log.txt (24 fresh trials of the best of run)
+and its size.
 
-  summarise.py RUNS_DIR [--reach F]   (run folders RUNS_DIR/homing-{lee,pixel}-sN, logs beside)
+  summarise.py STUDY_DIR... [--reach F]
+      (the studies' evolve runs: STUDY_DIR/runs/homing-{lee,pixel}/sN, configs/studies/
+      virtual_homing.yaml and pixel_homing.yaml)
 """
 
 import argparse
@@ -22,11 +25,11 @@ def run_row(folder, reach):
         evals += int(r["evaluations"])
         if first is None and float(r["best"]) >= reach:
             first = evals
-    log = open(folder + ".log").read()
+    log = open(os.path.join(folder, "log.txt")).read()
     held = re.search(r"held out: homing: (\d+)/(\d+) trials reached the ball, (\d+) hit a wall, "
                      r"mean fitness ([0-9.]+) of T = \d+, (\d+) nodes", log)
     if not held:
-        sys.exit(f"summarise.py: no held-out line in {folder}.log")
+        sys.exit(f"summarise.py: no held-out line in {folder}/log.txt")
     return {"evals_total": evals, "evals_to_reach": first, "final_best": float(rows[-1]["best"]),
             "reached": int(held.group(1)), "trials": int(held.group(2)),
             "walls": int(held.group(3)), "held_mean": float(held.group(4)),
@@ -35,7 +38,7 @@ def run_row(folder, reach):
 
 def main():
     p = argparse.ArgumentParser()
-    p.add_argument("runs")
+    p.add_argument("studies", nargs="+")
     p.add_argument("--reach", type=float, default=150.0)
     a = p.parse_args()
     print(f"| run | evaluations | evaluations to best >= {a.reach:g} | final evolution best | "
@@ -44,9 +47,11 @@ def main():
     groups = {}
     for lang in ("lee", "pixel"):
         for s in range(1, 33):
-            folder = os.path.join(a.runs, f"homing-{lang}-s{s}")
-            if not os.path.isdir(folder):
+            folders = [os.path.join(d, "runs", f"homing-{lang}", f"s{s}") for d in a.studies]
+            folders = [f for f in folders if os.path.isdir(f)]
+            if not folders:
                 continue
+            folder = folders[0]
             r = run_row(folder, a.reach)
             groups.setdefault(lang, []).append(r)
             reach = r["evals_to_reach"] if r["evals_to_reach"] is not None else "never"
