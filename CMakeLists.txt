@@ -58,7 +58,7 @@ add_subdirectory(src/cli)
 # the Python module (src/python, docs/python.md): on by default when pybind11 and Python are found.
 option(EVOBALL_WITH_PYTHON "Build the Python module evoball (needs pybind11-dev, python3-dev)" ON)
 set(EVOBALL_PYTHON_BUILT OFF)
-if(EVOBALL_WITH_PYTHON AND EVOBALL_SANITIZE)
+if(EVOBALL_WITH_PYTHON AND (EVOBALL_SANITIZE OR EVOBALL_TSAN))
   message(STATUS "evoball: Python module not built: a sanitizer build cannot be loaded by python3")
 elseif(EVOBALL_WITH_PYTHON)
   # the system interpreter (where Debian's numpy and pytest are), not one earlier on PATH
