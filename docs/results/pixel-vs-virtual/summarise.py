@@ -17,7 +17,10 @@ import statistics
 import sys
 
 
-def run_row(folder, reach):
+def evolve_run(folder, reach, held_line, success_key, script):
+    """One evolve run: cumulative evaluations (stats.csv) until the evolution best first reached
+    `reach`, the final evolution best, and the held-out line of its log.txt (held_line: a regex
+    whose groups are successes, trials, wall hits, mean fitness, nodes)."""
     with open(os.path.join(folder, "stats.csv")) as f:
         rows = list(csv.DictReader(f))
     evals, first = 0, None
@@ -26,14 +29,19 @@ def run_row(folder, reach):
         if first is None and float(r["best"]) >= reach:
             first = evals
     log = open(os.path.join(folder, "log.txt")).read()
-    held = re.search(r"held out: homing: (\d+)/(\d+) trials reached the ball, (\d+) hit a wall, "
-                     r"mean fitness ([0-9.]+) of T = \d+, (\d+) nodes", log)
+    held = re.search(held_line, log)
     if not held:
-        sys.exit(f"summarise.py: no held-out line in {folder}/log.txt")
+        sys.exit(f"{script}: no held-out line in {folder}/log.txt")
     return {"evals_total": evals, "evals_to_reach": first, "final_best": float(rows[-1]["best"]),
-            "reached": int(held.group(1)), "trials": int(held.group(2)),
+            success_key: int(held.group(1)), "trials": int(held.group(2)),
             "walls": int(held.group(3)), "held_mean": float(held.group(4)),
             "nodes": int(held.group(5))}
+
+
+def run_row(folder, reach):
+    return evolve_run(folder, reach,
+                      r"held out: homing: (\d+)/(\d+) trials reached the ball, (\d+) hit a wall, "
+                      r"mean fitness ([0-9.]+) of T = \d+, (\d+) nodes", "reached", "summarise.py")
 
 
 def main():

@@ -12,28 +12,16 @@ import argparse
 import csv
 import glob
 import os
-import re
 import statistics
-import sys
+
+from summarise import evolve_run  # the same folder: the homing runs' summary
 
 
 def run_row(folder, reach):
-    with open(os.path.join(folder, "stats.csv")) as f:
-        rows = list(csv.DictReader(f))
-    evals, first = 0, None
-    for r in rows:
-        evals += int(r["evaluations"])
-        if first is None and float(r["best"]) >= reach:
-            first = evals
-    log = open(os.path.join(folder, "log.txt")).read()
-    held = re.search(r"held out: push_to_goal: (\d+)/(\d+) trials scored, (\d+) hit a wall, "
-                     r"mean fitness ([0-9.]+) of T = \d+, (\d+) nodes", log)
-    if not held:
-        sys.exit(f"summarise_push.py: no held-out line in {folder}/log.txt")
-    return {"evals_total": evals, "evals_to_reach": first, "final_best": float(rows[-1]["best"]),
-            "scored": int(held.group(1)), "trials": int(held.group(2)),
-            "walls": int(held.group(3)), "held_mean": float(held.group(4)),
-            "nodes": int(held.group(5))}
+    return evolve_run(folder, reach,
+                      r"held out: push_to_goal: (\d+)/(\d+) trials scored, (\d+) hit a wall, "
+                      r"mean fitness ([0-9.]+) of T = \d+, (\d+) nodes", "scored",
+                      "summarise_push.py")
 
 
 def seed_of(folder):
