@@ -20,6 +20,8 @@ import os
 import shutil
 from collections import defaultdict
 
+from spiral_ablation import export_study  # tools/: the same export of a study folder
+
 
 def mean_sd(xs):
     n = len(xs)
@@ -44,25 +46,6 @@ def z_test(a, b):
 def short(name):
     return os.path.basename(os.path.dirname(name)) + "/" + os.path.basename(name) if (
         name.endswith("best.sexpr")) else os.path.basename(name)
-
-
-KEEP = ("summary.md", "summary.json", "cells.csv", "trials.csv")
-KEEP_RUN = ("best.sexpr", "stats.csv")
-
-
-def export_study(study_dir, dest):
-    """Copies a study folder into dest without its bulky files: the summaries, trials.csv, the
-    resolved configs and of every evolve run its best.sexpr and stats.csv."""
-    for root, _, files in os.walk(study_dir):
-        rel = os.path.relpath(root, study_dir)
-        if rel.split(os.sep)[0] == "cells":
-            continue
-        for name in files:
-            keep = (rel == "." and name in KEEP) or rel.split(os.sep)[0] == "configs" or (
-                rel.split(os.sep)[0] == "runs" and name in KEEP_RUN)
-            if keep:
-                os.makedirs(os.path.join(dest, rel), exist_ok=True)
-                shutil.copyfile(os.path.join(root, name), os.path.join(dest, rel, name))
 
 
 def main():
