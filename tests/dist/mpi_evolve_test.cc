@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "dist/mpi_session.h"
+#include "mpirun_test.h"
 
 extern char** environ;
 
@@ -73,21 +74,9 @@ std::vector<std::string> Mpirun(int ranks, std::vector<std::string> args) {
   return cmd;
 }
 
-class MpiTest : public ::testing::Test {
+class MpiTest : public testing::MpirunTest {
  protected:
-  void SetUp() override {
-    if (!BuiltWithMpi()) GTEST_SKIP() << "built without MPI (EVOBALL_WITH_MPI=OFF)";
-    if (std::system("command -v mpirun >/dev/null 2>&1") != 0)
-      GTEST_SKIP() << "mpirun not found (apt-get install openmpi-bin)";
-    dir_ = fs::temp_directory_path() /
-           ("evoball_mpi_" + std::to_string(getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    if (!dir_.empty()) fs::remove_all(dir_);
-  }
+  MpiTest() : MpirunTest("evoball_mpi_") {}
   std::vector<std::string> Evolve(const fs::path& out, std::vector<std::string> extra) {
     std::vector<std::string> a{"evolve",
                                kMultiplexer,
@@ -107,7 +96,6 @@ class MpiTest : public ::testing::Test {
     a.insert(a.end(), extra.begin(), extra.end());
     return a;
   }
-  fs::path dir_;
 };
 
 // runs args (no spaces in them) through the shell; stdout and stderr into out and err.

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "dist/mpi_session.h"
+#include "mpirun_test.h"
 
 namespace evoball::dist {
 namespace {
@@ -40,22 +41,9 @@ std::string Mpirun(int ranks) {
          " --mca btl self,vader,tcp ";
 }
 
-class MpiStudyTest : public ::testing::Test {
+class MpiStudyTest : public testing::MpirunTest {
  protected:
-  void SetUp() override {
-    if (!BuiltWithMpi()) GTEST_SKIP() << "built without MPI (EVOBALL_WITH_MPI=OFF)";
-    if (std::system("command -v mpirun >/dev/null 2>&1") != 0)
-      GTEST_SKIP() << "mpirun not found (apt-get install openmpi-bin)";
-    dir_ = fs::temp_directory_path() /
-           ("evoball_mpi_study_" + std::to_string(getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    if (!dir_.empty()) fs::remove_all(dir_);
-  }
-  fs::path dir_;
+  MpiStudyTest() : MpirunTest("evoball_mpi_study_") {}
 };
 
 TEST_F(MpiStudyTest, ThreeRanksGiveTheBytesOfTheLocalRun) {
