@@ -45,11 +45,13 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "..", "tools"))
 sys.path.insert(0, os.path.join(HERE, "..", "pixel-vs-virtual"))
+sys.path.insert(0, os.path.join(HERE, ".."))
 
 import matplotlib  # noqa: E402
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from per_start_goals import starts  # noqa: E402
 from plot_blur import pooled_interval  # noqa: E402
 from spiral_ablation import export_study, km_median  # noqa: E402
 from summarise_push import run_row  # noqa: E402
@@ -64,6 +66,7 @@ CELLS = [  # (block, label, colour, line style)
     ("mono-400x100", "monolithic 400 x 100", "tab:red", "-"),
 ]
 REPLICATES = 2000
+CONFIG = os.path.join(HERE, "..", "..", "..", "configs", "push_to_goal_monolithic.yaml")
 
 
 def seeds_of(study, block):
@@ -126,32 +129,35 @@ def draw(studies, out):
 
 
 def held_out(studies):
-    """block -> condition -> controller -> (goals, trials, fitness sum)."""
+    """block -> condition -> controller -> (goals, trials, fitness sum, steps to each goal)."""
     out = {}
     for study in studies:
         with open(os.path.join(study, "trials.csv"), newline="") as f:
             for r in csv.DictReader(f):
                 block = r["controller"].split("/")[1]
                 per = out.setdefault(block, {}).setdefault(r["condition"], {})
-                g, t, fit = per.get(r["controller"], (0, 0, 0.0))
-                per[r["controller"]] = (g + int(float(r["success"])), t + 1,
-                                        fit + float(r["fitness"]))
+                g, t, fit, steps = per.get(r["controller"], (0, 0, 0.0, []))
+                scored = int(float(r["success"]))
+                if scored:
+                    steps = steps + [float(r["steps_to_score"])]
+                per[r["controller"]] = (g + scored, t + 1, fit + float(r["fitness"]), steps)
     return out
 
 
 def difference_interval(a, b, rng):
-    """95% percentile bootstrap of pooled rate(b) - rate(a), controllers resampled per side."""
+    """95% percentile bootstrap of pooled mean(b) - pooled mean(a) over (sum, count) pairs per
+    controller, the controllers resampled with replacement on each side."""
     diffs = []
     for _ in range(REPLICATES):
-        rates = []
+        means = []
         for side in (a, b):
             s = t = 0
             for _ in side:
-                g, n = side[rng.randrange(len(side))]
-                s += g
+                v, n = side[rng.randrange(len(side))]
+                s += v
                 t += n
-            rates.append(s / t)
-        diffs.append(rates[1] - rates[0])
+            means.append(s / t)
+        diffs.append(means[1] - means[0])
     diffs.sort()
     return diffs[int(0.025 * (REPLICATES - 1))], diffs[int(math.ceil(0.975 * (REPLICATES - 1)))]
 
@@ -251,26 +257,28 @@ def main():
     print()
     print("### Held-out goals (the studies' trials: seeds no evolution or selection saw)")
     print()
-    print("| block | controllers | lut: goals | lut: rate [95%] | lut: mean fitness | "
-          "bullet: goals | bullet: rate [95%] | bullet: mean fitness |")
-    print("|---|---|---|---|---|---|---|---|")
+    print("| block | controllers | condition | goals | goal rate [95%] | mean fitness [95%] | "
+          "median steps to a goal (goals only) |")
+    print("|---|---|---|---|---|---|---|")
     order = [b for b, *_ in CELLS] + [b + "-gen0" for b, *_ in CELLS]
+    names = {"sim": "lut", "reality": "bullet"}
     for block in order:
-        parts = []
         for cond in ("sim", "reality"):
-            per = held[block][cond]
-            g = sum(v[0] for v in per.values())
-            t = sum(v[1] for v in per.values())
-            fit = sum(v[2] for v in per.values()) / t
-            lo, hi = pooled_interval([(v[0], v[1]) for v in per.values()], REPLICATES, rng)
-            parts += [f"{g}/{t}", f"{g / t:.3f} [{lo:.3f}, {hi:.3f}]", f"{fit:.1f}"]
-        print(f"| `{block}` | {len(held[block]['sim'])} | " + " | ".join(parts) + " |")
+            per = held[block][cond].values()
+            g = sum(v[0] for v in per)
+            t = sum(v[1] for v in per)
+            fit = sum(v[2] for v in per) / t
+            lo, hi = pooled_interval([(v[0], v[1]) for v in per], REPLICATES, rng)
+            flo, fhi = pooled_interval([(v[2], v[1]) for v in per], REPLICATES, rng)
+            steps = [x for v in per for x in v[3]]
+            med = f"{statistics.median(steps):g}" if steps else "-"
+            print(f"| `{block}` | {len(held[block][cond])} | {names[cond]} | {g}/{t} | "
+                  f"{g / t:.3f} [{lo:.3f}, {hi:.3f}] | {fit:.1f} [{flo:.1f}, {fhi:.1f}] | {med} |")
     print()
-    print("Differences in held-out goal rate (second minus first; 95% bootstrap over the "
-          "controllers of each side):")
+    print("Differences (second minus first; 95% bootstrap over the controllers of each side):")
     print()
-    print("| comparison | lut | bullet |")
-    print("|---|---|---|")
+    print("| comparison | lut: goal rate | lut: fitness | bullet: goal rate | bullet: fitness |")
+    print("|---|---|---|---|---|")
     pairs = [("mono-400x100", "hier-400x100"), ("mono-40x40", "hier-40x40"),
              ("hier-40x40", "hier-400x100"), ("mono-40x40", "mono-400x100"),
              ("hier-40x40-gen0", "hier-40x40"), ("hier-400x100-gen0", "hier-400x100"),
@@ -278,11 +286,32 @@ def main():
     for first, second in pairs:
         parts = []
         for cond in ("sim", "reality"):
-            sides = [[(v[0], v[1]) for v in held[b][cond].values()] for b in (first, second)]
-            rate = [sum(g for g, _ in s) / sum(t for _, t in s) for s in sides]
-            lo, hi = difference_interval(sides[0], sides[1], rng)
-            parts.append(f"{rate[1] - rate[0]:+.3f} [{lo:+.3f}, {hi:+.3f}]")
+            for value, digits in ((0, 3), (2, 1)):
+                sides = [[(v[value], v[1]) for v in held[b][cond].values()]
+                         for b in (first, second)]
+                mean = [sum(x for x, _ in s) / sum(n for _, n in s) for s in sides]
+                lo, hi = difference_interval(sides[0], sides[1], rng)
+                parts.append(f"{mean[1] - mean[0]:+.{digits}f} [{lo:+.{digits}f}, {hi:+.{digits}f}]")
         print(f"| `{second}` - `{first}` | " + " | ".join(parts) + " |")
+    print()
+    print("Held-out goals per start (of 100: 10 controllers x 10 repeats; the angle is between the "
+          "robot's heading and its direction to the goal centre):")
+    print()
+    st = starts(CONFIG)
+    per_start = {}
+    for study in studies:
+        with open(os.path.join(study, "trials.csv"), newline="") as f:
+            for r in csv.DictReader(f):
+                key = (r["controller"].split("/")[1], r["condition"], int(r["start"]))
+                per_start[key] = per_start.get(key, 0) + int(float(r["success"]))
+    print("| block | condition | " + " | ".join(
+        f"start {i} ({off:.0f} deg)" for i, (_, _, _, off) in enumerate(st)) + " |")
+    print("|---|---|" + "---|" * len(st))
+    for block in order:
+        for cond in ("sim", "reality"):
+            print(f"| `{block}` | {names[cond]} | " +
+                  " | ".join(str(per_start.get((block, cond, i), 0)) for i in range(len(st))) +
+                  " |")
     print()
     print("Per controller, held-out goals of 60 (lut / bullet):")
     print()
