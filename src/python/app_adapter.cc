@@ -84,8 +84,6 @@ ExperimentSetup MakeExperimentSetup(const ConfigSource& source,
   const config::RunConfig run = config::ReadRunConfig(root);
   root.Finish();
   setup.seed = run.seed;
-  setup.stop_at_max_fitness = run.stop_at_max_fitness;
-  setup.checkpoint_every = run.checkpoint_every;
   return setup;
 }
 

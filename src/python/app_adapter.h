@@ -45,8 +45,6 @@ struct ExperimentSetup {
   std::unique_ptr<tasks::Experiment> experiment;  ///< any task of the factory table
   tasks::RobotExperiment* robot = nullptr;        ///< the same object when a robot task, else null
   std::uint64_t seed = 1;                         ///< the config's run seed
-  bool stop_at_max_fitness = true;                ///< the config's stop_at_max_fitness
-  int checkpoint_every = 1;                       ///< generations between checkpoints
   std::string text;                               ///< the resolved config (YAML)
   ConfigSource source;                            ///< where it came from
   std::string backend_override;                   ///< "" or the backend given to Experiment()

@@ -86,6 +86,19 @@ def test_evolve_writes_a_run_folder_and_reports_progress(tmp_path):
     assert again["best"].sexpr == r["best"].sexpr
 
 
+def test_evolve_stops_at_the_configs_stop_at_fitness(tmp_path):
+    free = evoball.Experiment(small({"gp.generations": 4})).evolve(seed=3, threads=1,
+                                                                   out=str(tmp_path / "free"))
+    assert free["generation"] == 4
+    first_best = free["stats"]["best"][0]
+    assert first_best > 0
+    # a target the initial population already reaches: the run ends after generation 0
+    r = evoball.Experiment(small({"gp.generations": 4, "stop_at_fitness": first_best})).evolve(
+        seed=3, threads=1, out=str(tmp_path / "stopped"))
+    assert not r["interrupted"] and r["generation"] == 0
+    assert r["stats"]["best"].shape == (1,)
+
+
 def test_python_evolve_writes_the_run_folder_of_the_cli(evoball_bin, tmp_path):
     overrides = {"gp.population": 6, "gp.generations": 3, "trials.steps": 20,
                  "trials.select_candidates": 2, "trials.select_repeats": 1}
