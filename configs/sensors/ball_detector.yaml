@@ -1,9 +1,9 @@
 # The ball detector (thesis sections 6.3, 7.1.1): steady-state GP over the classifier language
-# with PIXEL access and MAX/MIN on 32-pixel images (16 and 64 possible); no edge function (on
-# this dataset EDGE1 lowers the 5-seed median validation score, 0.912 against 0.927: see the
-# ablations and docs/vision.md); fitness is the proportion of the mixed training set (30% ball, 30% goal, 20% both,
-# 20% background) classified correctly; the validation set chooses the sensor and stops on a
-# downturn.
+# with PIXEL access and MAX/MIN on 32-pixel images (16 and 64 possible); no edge function:
+# EDGE1 makes no difference here (10 seeds, test split: 0.9149 with it against 0.9153 without,
+# Student p = 0.95; docs/results/chapter7-sensors/), so the smaller function set is kept; fitness
+# is the proportion of the mixed training set (30% ball, 30% goal, 20% both, 20% background)
+# classified correctly; the validation set chooses the sensor and stops on a downturn.
 # `evoball sensor train configs/sensors/ball_detector.yaml --dataset DIR --out DIR`
 sensor: ball_detector
 name: ball_detector
