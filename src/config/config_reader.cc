@@ -7,9 +7,11 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <system_error>
+#include <type_traits>
 
 #include "core/error.h"
 
@@ -233,13 +235,28 @@ void ConfigReader::Fail(std::string_view key, const std::string& message) const 
 
 namespace {
 
+/// True for an optionally signed run of decimal digits (an integer too wide for its type).
+bool IsIntegerLiteral(const std::string& text) {
+  std::size_t i = (!text.empty() && (text[0] == '-' || text[0] == '+')) ? 1 : 0;
+  if (i == text.size()) return false;
+  for (; i < text.size(); ++i)
+    if (text[i] < '0' || text[i] > '9') return false;
+  return true;
+}
+
 template <class T>
 T ScalarAs(const ConfigReader& r, const YAML::Node& n, std::string_view key, const char* what) {
   if (!n.IsScalar()) r.Fail(key, std::string("expected ") + what + ", got " + TypeName(n));
   try {
     return n.as<T>();
   } catch (const YAML::Exception&) {
-    r.Fail(key, std::string("expected ") + what + ", got '" + n.Scalar() + "'");
+    std::string range;
+    if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+      if (IsIntegerLiteral(n.Scalar()))
+        range = fmt::format(" (outside [{}, {}])", std::numeric_limits<T>::min(),
+                            std::numeric_limits<T>::max());
+    }
+    r.Fail(key, std::string("expected ") + what + ", got '" + n.Scalar() + "'" + range);
   }
 }
 

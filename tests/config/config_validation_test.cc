@@ -97,6 +97,12 @@ TEST(ConfigValidationTest, SetValueErrorNamesTheFlag) {
   auto gp = root.Child("gp");
   EXPECT_EQ(ErrorText([&] { ReadGpParams(gp); }),
             "--set gp.population=many: key 'gp.population': expected an integer, got 'many'");
+  auto wide = ConfigReader::FromString("gp:\n  population: 30\n", "c.yaml");
+  wide.ApplyOverride("gp.population=2147483648");
+  auto gp_wide = wide.Child("gp");
+  EXPECT_EQ(ErrorText([&] { ReadGpParams(gp_wide); }),
+            "--set gp.population=2147483648: key 'gp.population': expected an integer, got "
+            "'2147483648' (outside [-2147483648, 2147483647])");
   auto range = ConfigReader::FromString("gp:\n  population: 30\n", "c.yaml");
   range.ApplyOverride("gp={population: 1}");
   auto gp2 = range.Child("gp");
