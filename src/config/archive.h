@@ -6,12 +6,20 @@
 /// fields back as YAML text that ReadArchive reads to the same values. Range errors are InputError
 /// at the key's line with one wording: "must be > 0, got X", "must be >= 0, got X", "must be in
 /// [lo, hi], got X" (a parenthesis for an open end), followed by an optional note.
+///
+/// Besides scalars, lists and child sections, a field list may hold an optional field (present
+/// or not: `std::optional<T>`), a list of sections (`SectionList`: `- {k: v}` items) and a
+/// mapping keyed by names the user chooses (`Named`: a NamedList, entries in file order, each a
+/// section or a scalar). Checks between fields of one struct are `Require` at a key of its
+/// mapping; checks between items are `RequireAt` at a dotted path below it ("evolve[1].name").
 
 #include <fmt/format.h>
 
 #include <array>
 #include <cstddef>
+#include <functional>
 #include <initializer_list>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -21,6 +29,38 @@
 #include "config/config_reader.h"
 
 namespace evoball::config {
+
+/// Entries keyed by names the user chooses, in file order (a YAML mapping whose keys are data,
+/// e.g. the conditions of a study); names are distinct.
+template <class T>
+using NamedList = std::vector<std::pair<std::string, T>>;
+
+/// What is wrong with a name of a NamedList ("" when it is fine).
+using NameCheck = std::function<std::string(const std::string&)>;
+
+/// Throws InputError at a key below section given as a dotted path ("islands.count",
+/// "evolve[1].name", "conditions.sim"), at the line of the key in its own mapping; a path that
+/// ends in a list item ("evolve[1]") is the item's line.
+[[noreturn]] inline void FailAtPath(ConfigReader& section, const std::string& dotted,
+                                    const std::string& message) {
+  const auto dot = dotted.find('.');
+  const std::string head = dotted.substr(0, dot);
+  const auto bracket = head.find('[');
+  const bool item = bracket != std::string::npos && bracket + 2 < head.size() &&
+                    head.back() == ']' &&
+                    head.find_first_not_of("0123456789", bracket + 1) == head.size() - 1;
+  if (!item) {
+    if (dot == std::string::npos) section.Fail(dotted, message);
+    ConfigReader child = section.Child(head);
+    FailAtPath(child, dotted.substr(dot + 1), message);
+  }
+  const std::string key = head.substr(0, bracket);
+  const std::size_t index = std::stoul(head.substr(bracket + 1, head.size() - bracket - 2));
+  std::vector<ConfigReader> items = section.ChildList(key);
+  if (index >= items.size()) section.Fail(key, message);
+  if (dot == std::string::npos) items[index].Fail("", message);
+  FailAtPath(items[index], dotted.substr(dot + 1), message);
+}
 
 /// A range check declared with a field; the default checks nothing (finiteness is always
 /// checked by the reader).
@@ -87,6 +127,8 @@ class ReadArchive {
 
   /// False: this archive reads (a Serialize may skip an alias when writing).
   static constexpr bool kWrites = false;
+  /// True: this archive reads, so checks between fields apply.
+  static constexpr bool kReads = true;
 
   /// Reads an optional field (absent keeps the default), then applies the check to the value.
   template <class T>
@@ -96,6 +138,18 @@ class ReadArchive {
       if (!check.empty() && !check.Accepts(static_cast<double>(*value)))
         r_->Fail(key, check.Message(fmt::format("{}", *value)));
     }
+  }
+
+  /// Reads an optional field that stays empty when absent (present: read and checked as Field).
+  template <class T>
+  void Field(std::string_view key, std::optional<T>* value, const Check& check = {}) {
+    T v{};
+    if (!r_->Has(key)) {
+      r_->Read(key, &v);  // marks the key as known, keeps the field empty
+      return;
+    }
+    Field(key, &v, check);
+    *value = std::move(v);
   }
 
   /// As Field, but an absent key is "is required".
@@ -154,9 +208,69 @@ class ReadArchive {
     Section(key, value);
   }
 
+  /// Reads a list of mappings, each with its own Serialize (unknown keys rejected per item);
+  /// absent keeps *value.
+  template <class S>
+  void SectionList(std::string_view key, std::vector<S>* value) {
+    const bool given = r_->Has(key);
+    std::vector<ConfigReader> items = r_->ChildList(key);
+    if (!given) return;
+    value->clear();
+    for (ConfigReader& item : items) {
+      S s{};
+      ReadArchive a(&item);
+      Serialize(&a, &s);
+      item.Finish();
+      value->push_back(std::move(s));
+    }
+  }
+
+  /// Reads a mapping keyed by names the user chooses, in file order: each entry a section (T
+  /// with a Serialize, unknown keys rejected) or a scalar. A repeated name is "duplicate key";
+  /// check (when given) refuses a name at its line. Absent keeps *value.
+  template <class T>
+  void Named(std::string_view key, NamedList<T>* value, const NameCheck& check = {}) {
+    const bool given = r_->Has(key);
+    ConfigReader map = r_->Child(key);
+    if (!given) return;
+    value->clear();
+    for (const std::string& name : map.Keys()) {
+      for (const auto& entry : *value)
+        if (entry.first == name) map.Fail(name, "duplicate key");
+      if (check) {
+        const std::string problem = check(name);
+        if (!problem.empty()) map.Fail(name, problem);
+      }
+      T item{};
+      if constexpr (std::is_class_v<T> && !std::is_same_v<T, std::string>) {
+        ConfigReader child = map.Child(name);
+        ReadArchive a(&child);
+        Serialize(&a, &item);
+        child.Finish();
+      } else {
+        map.Read(name, &item);
+      }
+      value->emplace_back(name, std::move(item));
+    }
+    map.Finish();
+  }
+
+  /// As Named, but an absent key is "is required".
+  template <class T>
+  void RequiredNamed(std::string_view key, NamedList<T>* value, const NameCheck& check = {}) {
+    if (!r_->Has(key)) r_->Fail(key, "is required");
+    Named(key, value, check);
+  }
+
   /// A check between fields (after they are read): InputError at key unless ok.
   void Require(bool ok, std::string_view key, const std::string& message) {
     r_->Require(ok, key, message);
+  }
+
+  /// A check between items (after they are read): InputError at a dotted path below this
+  /// mapping ("evolve[1].name", FailAtPath) unless ok.
+  void RequireAt(bool ok, const std::string& dotted, const std::string& message) {
+    if (!ok) FailAtPath(*r_, dotted, message);
   }
 
   /// The mapping being read.
@@ -176,11 +290,19 @@ class WriteArchive {
 
   /// True: this archive writes.
   static constexpr bool kWrites = true;
+  /// False: checks between fields apply when reading only.
+  static constexpr bool kReads = false;
 
   /// Writes a scalar or a list field; the check is for reading only.
   template <class T>
   void Field(std::string_view key, T* value, const Check& = {}) {
     Put(key, Text(*value));
+  }
+
+  /// Writes an optional field when it holds a value.
+  template <class T>
+  void Field(std::string_view key, std::optional<T>* value, const Check& check = {}) {
+    if (value->has_value()) Field(key, &**value, check);
   }
 
   /// Writes a field that reading requires, as Field.
@@ -205,6 +327,7 @@ class WriteArchive {
   template <class S>
   void Section(std::string_view key, S* value) {
     WriteArchive child(indent_ + 2);
+    child.flow_ = flow_;
     Serialize(&child, value);
     if (flow_) {
       Put(key, "{" + child.flow_text_ + "}");
@@ -223,8 +346,79 @@ class WriteArchive {
     Put(key, "{" + child.flow_text_ + "}");
   }
 
+  /// Writes a list of sections as `- k: v` block items (`[{k: v}, ...]` inside a flow section
+  /// or when empty).
+  template <class S>
+  void SectionList(std::string_view key, std::vector<S>* value) {
+    if (flow_ || value->empty()) {
+      std::string items;
+      for (S& s : *value) {
+        WriteArchive child(0);
+        child.flow_ = true;
+        Serialize(&child, &s);
+        items += (items.empty() ? "{" : ", {") + child.flow_text_ + "}";
+      }
+      Put(key, "[" + items + "]");
+      return;
+    }
+    text_ += fmt::format("{:{}}{}:\n", "", indent_, key);
+    for (S& s : *value) {
+      WriteArchive child(indent_ + 4);
+      Serialize(&child, &s);
+      if (child.text_.empty()) {
+        text_ += fmt::format("{:{}}- {{}}\n", "", indent_ + 2);
+        continue;
+      }
+      child.text_.replace(static_cast<std::size_t>(indent_ + 2), 2, "- ");
+      text_ += child.text_;
+    }
+  }
+
+  /// Writes a mapping keyed by names as a block, names quoted, in order (`{...}` inside a flow
+  /// section or when empty).
+  template <class T>
+  void Named(std::string_view key, NamedList<T>* value, const NameCheck& = {}) {
+    constexpr bool kSections = std::is_class_v<T> && !std::is_same_v<T, std::string>;
+    if (flow_ || value->empty()) {
+      std::string entries;
+      for (auto& [name, item] : *value) {
+        entries += entries.empty() ? "" : ", ";
+        if constexpr (kSections) {
+          WriteArchive child(0);
+          child.flow_ = true;
+          Serialize(&child, &item);
+          entries += YamlQuoted(name) + ": {" + child.flow_text_ + "}";
+        } else {
+          entries += YamlQuoted(name) + ": " + Text(item);
+        }
+      }
+      Put(key, "{" + entries + "}");
+      return;
+    }
+    text_ += fmt::format("{:{}}{}:\n", "", indent_, key);
+    for (auto& [name, item] : *value) {
+      if constexpr (kSections) {
+        WriteArchive child(indent_ + 4);
+        Serialize(&child, &item);
+        text_ += fmt::format("{:{}}{}:{}\n", "", indent_ + 2, YamlQuoted(name),
+                             child.text_.empty() ? " {}" : "");
+        text_ += child.text_;
+      } else {
+        text_ += fmt::format("{:{}}{}: {}\n", "", indent_ + 2, YamlQuoted(name), Text(item));
+      }
+    }
+  }
+
+  /// As Named.
+  template <class T>
+  void RequiredNamed(std::string_view key, NamedList<T>* value, const NameCheck& check = {}) {
+    Named(key, value, check);
+  }
+
   /// Checks between fields apply when reading only.
   void Require(bool, std::string_view, const std::string&) {}
+  /// Checks between items apply when reading only.
+  void RequireAt(bool, const std::string&, const std::string&) {}
 
   /// The YAML text written so far.
   const std::string& text() const { return text_; }
@@ -245,6 +439,10 @@ class WriteArchive {
       return quoted + "\"";
     } else if constexpr (std::is_arithmetic_v<T>) {
       return fmt::format("{}", value);
+    } else if constexpr (std::is_same_v<typename T::value_type, std::string>) {
+      std::string items;
+      for (const std::string& item : value) items += (items.empty() ? "" : ", ") + Text(item);
+      return "[" + items + "]";
     } else {
       return fmt::format("[{}]", fmt::join(value, ", "));
     }
@@ -270,6 +468,8 @@ class CheckArchive {
  public:
   /// False: this archive only looks.
   static constexpr bool kWrites = false;
+  /// False: checks between fields are the reader's.
+  static constexpr bool kReads = false;
 
   /// Checks one number field (lists are not checked).
   template <class T>
@@ -280,6 +480,11 @@ class CheckArchive {
         problem_ = check.Message(fmt::format("{}", *value));
       }
     }
+  }
+  /// Checks an optional number field when it holds a value.
+  template <class T>
+  void Field(std::string_view key, std::optional<T>* value, const Check& check = {}) {
+    if (value->has_value()) Field(key, &**value, check);
   }
   /// As Field.
   template <class T>
@@ -305,8 +510,27 @@ class CheckArchive {
   void FlowSection(std::string_view key, S* value) {
     Section(key, value);
   }
+  /// Checks every item's fields (keys reported as "key[i].field").
+  template <class S>
+  void SectionList(std::string_view key, std::vector<S>* value) {
+    for (std::size_t i = 0; i < value->size(); ++i)
+      Section(fmt::format("{}[{}]", key, i), &(*value)[i]);
+  }
+  /// Checks every entry (keys reported as "key.name.field"; scalar entries hold no range).
+  template <class T>
+  void Named(std::string_view key, NamedList<T>* value, const NameCheck& = {}) {
+    if constexpr (std::is_class_v<T> && !std::is_same_v<T, std::string>)
+      for (auto& [name, item] : *value) Section(std::string(key) + "." + name, &item);
+  }
+  /// As Named.
+  template <class T>
+  void RequiredNamed(std::string_view key, NamedList<T>* value, const NameCheck& check = {}) {
+    Named(key, value, check);
+  }
   /// Checks between fields are the reader's.
   void Require(bool, std::string_view, const std::string&) {}
+  /// Checks between items are the reader's.
+  void RequireAt(bool, const std::string&, const std::string&) {}
 
   /// The dotted key of the first field out of range, or empty when all are in range.
   const std::string& key() const { return key_; }
@@ -326,16 +550,6 @@ std::pair<std::string, std::string> FirstRangeProblem(S value) {
   CheckArchive a;
   Serialize(&a, &value);
   return {a.key(), a.problem()};
-}
-
-/// Throws InputError at a key below section given as a dotted path ("islands.count"), at the
-/// line of the key in its own mapping.
-[[noreturn]] inline void FailAtPath(ConfigReader& section, const std::string& dotted,
-                                    const std::string& message) {
-  const auto dot = dotted.find('.');
-  if (dot == std::string::npos) section.Fail(dotted, message);
-  ConfigReader child = section.Child(dotted.substr(0, dot));
-  FailAtPath(child, dotted.substr(dot + 1), message);
 }
 
 /// Reads *value from section with its Serialize and rejects unknown keys.
