@@ -8,7 +8,6 @@
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
-#include <set>
 
 #include "config/config_reader.h"
 #include "core/error.h"
@@ -18,13 +17,6 @@ namespace {
 
 using config::ConfigReader;
 
-// yaml-cpp keeps both entries of a repeated key: a mapping's keys must be distinct.
-void RejectDuplicates(const ConfigReader& r) {
-  std::set<std::string> seen;
-  for (const std::string& k : r.Keys())
-    if (!seen.insert(k).second) r.Fail(k, "duplicate key");
-}
-
 std::vector<std::string> Glob(const std::string& pattern) {
   glob_t g{};
   std::vector<std::string> out;
@@ -33,9 +25,6 @@ std::vector<std::string> Glob(const std::string& pattern) {
   ::globfree(&g);
   return out;
 }
-
-// a number's level text: shortest round-trip form ("0.5", "1", "1e-05").
-std::string Level(double v) { return fmt::format("{}", v); }
 
 std::string Num(double v) {
   if (std::isnan(v)) return "nan";
@@ -55,31 +44,14 @@ std::vector<std::string> Fields(const std::string& line) {
   return f;
 }
 
-void RequireCsvSafe(const ConfigReader& r, std::string_view key, const std::string& s) {
-  r.Require(s.find_first_of(",\n\"") == std::string::npos, key,
-            "'" + s + "' must not contain commas, quotes or newlines (it becomes a CSV field)");
+// "key=value" overrides, in file order.
+std::vector<std::string> Sets(const config::NamedList<std::string>& set) {
+  std::vector<std::string> out;
+  for (const auto& [key, value] : set) out.push_back(key + "=" + value);
+  return out;
 }
 
 }  // namespace
-
-const std::vector<std::string>& StudyMetricNames() {
-  static const std::vector<std::string> names{"fitness",
-                                              "success",
-                                              "steps",
-                                              "steps_to_ball",
-                                              "ball_revolutions",
-                                              "spins",
-                                              "spins_per_revolution",
-                                              "steps_per_revolution",
-                                              "ball_path_m",
-                                              "straightness",
-                                              "ball_speed_mps",
-                                              "scored",
-                                              "steps_to_score",
-                                              "turn_rate_dps",
-                                              "goal_miss_turning"};
-  return names;
-}
 
 std::string StudyEvolve::Folder(const std::string& dir, int i) const {
   return fmt::format("{}/runs/{}/s{}", dir, name, seeds[static_cast<std::size_t>(i)]);
@@ -108,165 +80,48 @@ std::vector<std::string> StudyPlan::CellSets(const StudyCell& cell) const {
 }
 
 StudyPlan ReadStudyPlan(const std::string& path) {
+  config::StudyFile file = config::ReadStudyFile(path);
+  return ExpandStudyPlan(file);
+}
+
+StudyPlan ExpandStudyPlan(config::StudyFile& file) {
+  const config::StudyConfig& study = file.study;
+  ConfigReader& root = file.root;
   StudyPlan plan;
-  plan.file = path;
-  ConfigReader root = ConfigReader::FromFile(path);
-  RejectDuplicates(root);
-  root.ReadRequired("config", &plan.config);
+  plan.file = root.file();
+  plan.config = study.config;
   if (!std::filesystem::exists(plan.config))
     root.Fail("config", "'" + plan.config + "' does not exist");
-
-  std::vector<std::string> patterns;
-  root.Read("controllers", &patterns);
-  for (const std::string& p : patterns) {
+  for (const std::string& p : study.controllers) {
     std::vector<std::string> files = Glob(p);
     if (files.empty()) root.Fail("controllers", "'" + p + "' matches no file");
     for (auto& f : files) {
-      RequireCsvSafe(root, "controllers", f);
+      const std::string problem = config::StudyCsvProblem(f);
+      if (!problem.empty()) root.Fail("controllers", problem);
       if (std::find(plan.controllers.begin(), plan.controllers.end(), f) == plan.controllers.end())
         plan.controllers.push_back(f);
     }
   }
   plan.evolved_begin = static_cast<int>(plan.controllers.size());
-  for (ConfigReader e : root.ChildList("evolve")) {
-    RejectDuplicates(e);
-    StudyEvolve block;
-    e.ReadRequired("config", &block.config);
-    if (!std::filesystem::exists(block.config))
-      e.Fail("config", "'" + block.config + "' does not exist");
-    block.name = std::filesystem::path(block.config).stem().string();
-    e.Read("name", &block.name);
-    e.Require(!block.name.empty() && block.name.find_first_not_of(
-                                         "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                                         "0123456789_-") == std::string::npos,
-              "name", "'" + block.name + "' must be letters, digits, _ or - (it names a folder)");
-    for (const auto& other : plan.evolve)
-      e.Require(other.name != block.name, "name",
-                "a second evolve block named '" + block.name + "' (give each a name:)");
-    std::vector<int> seeds, range;
-    e.Read("seeds", &seeds);
-    e.Read("seed_range", &range);
-    e.Require(seeds.empty() != range.empty(), "seeds", "give either seeds: [...] or seed_range");
-    if (!range.empty()) {
-      e.Require(range.size() == 2 && range[0] <= range[1], "seed_range",
-                "must be [first, last] with first <= last");
-      const std::int64_t count = std::int64_t{range[1]} - range[0] + 1;
-      e.Require(count <= kMaxStudySeeds, "seed_range",
-                fmt::format("{} seeds: an evolve block has at most {}", count, kMaxStudySeeds));
-      for (std::int64_t s = range[0]; s <= range[1]; ++s) seeds.push_back(static_cast<int>(s));
-    }
-    std::set<int> distinct;
-    for (int s : seeds) {
-      e.Require(s >= 0, "seeds", fmt::format("run seeds must be non-negative, got {}", s));
-      e.Require(distinct.insert(s).second, "seeds", fmt::format("seed {} twice", s));
-      block.seeds.push_back(static_cast<std::uint64_t>(s));
-    }
-    if (e.Has("set")) {
-      ConfigReader set = e.Child("set");
-      RejectDuplicates(set);
-      for (const std::string& key : set.Keys()) {
-        std::string value;
-        set.Read(key, &value);
-        block.sets.push_back(key + "=" + value);
-      }
-      set.Finish();
-    }
-    e.Finish();
-    for (std::size_t i = 0; i < block.seeds.size(); ++i)
-      plan.controllers.push_back(fmt::format("runs/{}/s{}/best.sexpr", block.name, block.seeds[i]));
+  for (std::size_t i = 0; i < study.evolve.size(); ++i) {
+    const config::StudyEvolveConfig& e = study.evolve[i];
+    if (!std::filesystem::exists(e.config))
+      config::FailAtPath(root, fmt::format("evolve[{}].config", i),
+                         "'" + e.config + "' does not exist");
+    StudyEvolve block{e.name, e.config, e.RunSeeds(), Sets(e.set)};
+    for (std::uint64_t seed : block.seeds)
+      plan.controllers.push_back(fmt::format("runs/{}/s{}/best.sexpr", block.name, seed));
     plan.evolve.push_back(std::move(block));
   }
-  root.Require(!plan.controllers.empty(), "controllers",
-               "a study needs controllers: (files or globs) or evolve: blocks");
-
-  root.Require(root.Has("conditions"), "conditions", "is required");
-  ConfigReader conditions = root.Child("conditions");
-  RejectDuplicates(conditions);
-  for (const std::string& name : conditions.Keys()) {
-    RequireCsvSafe(conditions, name, name);
-    ConfigReader c = conditions.Child(name);
-    RejectDuplicates(c);
-    StudyCondition condition;
-    condition.name = name;
-    c.ReadRequired("backend", &condition.backend);
-    c.Require(condition.backend == "lut" || condition.backend == "bullet", "backend",
-              "must be lut or bullet, got '" + condition.backend + "'");
-    if (c.Has("set")) {
-      ConfigReader set = c.Child("set");
-      RejectDuplicates(set);
-      for (const std::string& key : set.Keys()) {
-        std::string value;
-        set.Read(key, &value);
-        condition.sets.push_back(key + "=" + value);
-      }
-      set.Finish();
-    }
-    c.Finish();
-    plan.conditions.push_back(std::move(condition));
-  }
-  conditions.Require(!plan.conditions.empty(), "", "needs at least one condition");
-
-  for (ConfigReader f : root.ChildList("factors")) {
-    RejectDuplicates(f);
-    StudyFactor factor;
-    f.ReadRequired("key", &factor.key);
-    RequireCsvSafe(f, "key", factor.key);
-    const bool list = f.Has("values");
-    const bool range = f.Has("from") || f.Has("to") || f.Has("steps");
-    f.Require(list != range, "values", "give either values: [...] or from/to/steps");
-    if (list) {
-      f.Read("values", &factor.values);
-      f.Require(!factor.values.empty(), "values", "needs at least one value");
-    } else {
-      double from = 0, to = 0;
-      int steps = 0;
-      f.ReadRequired("from", &from);
-      f.ReadRequired("to", &to);
-      f.ReadRequired("steps", &steps);
-      f.Require(steps >= 2 && steps <= kMaxStudyLevels, "steps",
-                fmt::format("must be in [2, {}], got {}", kMaxStudyLevels, steps));
-      for (int i = 0; i < steps; ++i)
-        factor.values.push_back(Level(from + (to - from) * i / (steps - 1)));
-    }
-    for (const auto& v : factor.values) RequireCsvSafe(f, "values", v);
-    std::set<std::string> distinct(factor.values.begin(), factor.values.end());
-    f.Require(distinct.size() == factor.values.size(), "values", "values must be distinct");
-    f.Read("conditions", &factor.conditions);
-    for (const auto& c : factor.conditions) {
-      const bool known = std::any_of(plan.conditions.begin(), plan.conditions.end(),
-                                     [&](const StudyCondition& x) { return x.name == c; });
-      f.Require(known, "conditions", "no condition named '" + c + "'");
-    }
-    for (const auto& other : plan.factors)
-      f.Require(other.key != factor.key, "key", "a second factor over '" + factor.key + "'");
-    f.Finish();
-    plan.factors.push_back(std::move(factor));
-  }
-  root.Read("design", &plan.design);
-  root.Require(plan.design == "crossed" || plan.design == "one_at_a_time", "design",
-               "must be crossed or one_at_a_time, got '" + plan.design + "'");
-
-  {
-    ConfigReader t = root.Child("trials");
-    RejectDuplicates(t);
-    t.Read("repeats", &plan.repeats);
-    t.Require(plan.repeats >= 0, "repeats", "must be >= 0 (0: the config's own)");
-    t.Read("seed", &plan.seed);
-    t.Finish();
-  }
-  plan.metrics = {"fitness", "success"};
-  root.Read("metrics", &plan.metrics);
-  root.Require(!plan.metrics.empty(), "metrics", "needs at least one metric");
-  std::set<std::string> seen_metrics;
-  for (const auto& m : plan.metrics) {
-    const auto& names = StudyMetricNames();
-    root.Require(std::find(names.begin(), names.end(), m) != names.end(), "metrics",
-                 "unknown metric '" + m + "'");
-    root.Require(seen_metrics.insert(m).second, "metrics", "metric '" + m + "' twice");
-  }
-  root.Read("bootstrap", &plan.bootstrap);
-  root.Require(plan.bootstrap >= 100, "bootstrap", "needs at least 100 replicates");
-  root.Finish();
+  for (const auto& [name, c] : study.conditions)
+    plan.conditions.push_back({name, c.backend, Sets(c.set)});
+  for (const config::StudyFactorConfig& f : study.factors)
+    plan.factors.push_back({f.key, f.Levels(), f.conditions});
+  plan.design = study.design;
+  plan.repeats = study.trials.repeats;
+  plan.seed = study.trials.seed;
+  plan.metrics = study.metrics;
+  plan.bootstrap = study.bootstrap;
 
   // levels of each condition: the factors that apply to it, crossed or one at a time; the cells
   // (controllers x conditions x levels) are counted before any is made.
@@ -282,9 +137,9 @@ StudyPlan ReadStudyPlan(const std::string& path) {
     cells += static_cast<double>(plan.controllers.size()) * std::max(levels, 1.0);
   }
   root.Require(
-      cells <= kMaxStudyCells, "factors",
+      cells <= config::kMaxStudyCells, "factors",
       fmt::format("{:.0f} cells (controllers x conditions x levels): a study has at most {}", cells,
-                  kMaxStudyCells));
+                  config::kMaxStudyCells));
   for (int c = 0; c < static_cast<int>(plan.conditions.size()); ++c) {
     std::vector<StudyLevel> levels{StudyLevel{std::vector<std::string>(nf)}};
     if (plan.design == "crossed") {

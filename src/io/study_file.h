@@ -1,14 +1,15 @@
 #pragma once
-/// @file The study file of `evoball study` (docs/studies.md): controllers, the experiment
-/// config, named conditions (backend and overrides), factors swept over config keys, trials and
-/// metrics, expanded into the study's cells (controller x condition x factor level); and the
-/// per-cell trial file that a killed study keeps (DIR/cells/).
+/// @file The study plan of `evoball study` (docs/studies.md): a study file (its fields are read
+/// by config/study_config.h) expanded into controllers (globs expanded), conditions, factor
+/// levels and the study's cells (controller x condition x factor level); and the per-cell trial
+/// file that a killed study keeps (DIR/cells/).
 
 #include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "config/study_config.h"
 #include "io/run_folder.h"
 
 namespace evoball::io {
@@ -50,13 +51,6 @@ struct StudyCell {
   int level = 0;       ///< index into StudyPlan::levels[condition]
 };
 
-/// The most seeds an evolve block's seed_range gives.
-inline constexpr std::int64_t kMaxStudySeeds = 100000;
-/// The most levels a factor's from/to/steps gives.
-inline constexpr int kMaxStudyLevels = 10000;
-/// The most cells (controllers x conditions x levels) one study holds.
-inline constexpr double kMaxStudyCells = 1000000;
-
 /// A study file, parsed and expanded.
 struct StudyPlan {
   std::string file;    ///< the study file
@@ -83,14 +77,15 @@ struct StudyPlan {
   bool Applies(int f, int c) const;
 };
 
-/// Every metric a study can record, in column order: fitness, success (the task's verdict),
-/// and the behaviour metrics of tasks/behaviour.h.
-const std::vector<std::string>& StudyMetricNames();
-
-/// Reads and expands a study file; unknown or duplicate keys, bad values and globs that match
-/// nothing are InputError naming file, line and key. Paths are relative to the working
-/// directory.
+/// Reads and expands a study file (config::ReadStudyFile, then ExpandStudyPlan); unknown or
+/// duplicate keys, bad values and globs that match nothing are InputError naming file, line and
+/// key. Paths are relative to the working directory.
 StudyPlan ReadStudyPlan(const std::string& path);
+
+/// Expands a study file that was read: globs the controllers (sorted, deduplicated), checks that
+/// the configs exist, names the evolved best-of-runs and makes the cells (at most
+/// config::kMaxStudyCells); errors name the key's line through file.root.
+StudyPlan ExpandStudyPlan(config::StudyFile& file);
 
 /// A stable text of everything that decides the study's results (for --resume checks).
 std::string StudyFingerprint(const StudyPlan& plan);

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 
 #include "core/error.h"
@@ -119,6 +121,55 @@ TEST_F(StudyFileTest, SizesAreBoundedBeforeAnythingIsExpanded) {
   const StudyPlan last = Read(
       "evolve:\n  - {config: configs/ball_homing.yaml, seed_range: [2147483646, 2147483647]}\n");
   EXPECT_EQ(last.evolve[0].seeds, (std::vector<std::uint64_t>{2147483646u, 2147483647u}));
+}
+
+TEST(StudyFileExpandTest, EveryShippedStudyExpandsTheSameFromItsWrittenFields) {
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::recursive_directory_iterator("configs/studies"))
+    if (e.path().extension() == ".yaml") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  ASSERT_GE(files.size(), 10u);
+  for (const std::string& file : files) {
+    const StudyPlan plan = ReadStudyPlan(file);
+    config::StudyFile read = config::ReadStudyFile(file);
+    config::StudyFile again{
+        {}, config::ConfigReader::FromString(config::StudyConfigYaml(read.study), file)};
+    config::ReadSection(again.root, &again.study);
+    const StudyPlan back = ExpandStudyPlan(again);
+    EXPECT_EQ(StudyFingerprint(back), StudyFingerprint(plan)) << file;
+    EXPECT_EQ(back.file, file);
+    EXPECT_EQ(back.evolved_begin, plan.evolved_begin) << file;
+    ASSERT_EQ(back.cells.size(), plan.cells.size()) << file;
+    EXPECT_FALSE(plan.cells.empty()) << file;
+    for (std::size_t c = 0; c < plan.cells.size(); ++c)
+      ASSERT_EQ(back.CellSets(back.cells[c]), plan.CellSets(plan.cells[c]))
+          << file << " cell " << c;
+    EXPECT_EQ(StudyTrialsHeader(back), StudyTrialsHeader(plan)) << file;
+  }
+}
+
+TEST_F(StudyFileTest, MissingFilesAndGlobsNameTheirKeyAfterReading) {
+  const auto error = [](const std::string& path) {
+    try {
+      ReadStudyPlan(path);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string evolve = dir_ / "evolve.yaml";
+  std::ofstream(evolve) << kHead
+                        << "evolve:\n  - {config: configs/ball_homing.yaml, seeds: [1]}\n"
+                           "  - {name: b, config: configs/nope.yaml, seeds: [1]}\n";
+  EXPECT_NE(error(evolve).find(":8: key 'evolve[1].config': 'configs/nope.yaml' does not exist"),
+            std::string::npos)
+      << error(evolve);
+  const std::string glob = dir_ / "glob.yaml";
+  std::ofstream(glob) << "config: configs/ball_homing.yaml\ncontrollers: [docs/nothing*.sexpr]\n"
+                         "conditions:\n  sim: {backend: lut}\n";
+  EXPECT_NE(error(glob).find(":2: key 'controllers': 'docs/nothing*.sexpr' matches no file"),
+            std::string::npos)
+      << error(glob);
 }
 
 }  // namespace
