@@ -86,6 +86,13 @@ int Run(const RenderOptions& o) {
   if (o.pixels != 0) camera.output_pixels = o.pixels;
   if (o.no_iris) camera.iris = false;
   camera.seed = o.seed;
+  try {
+    config::ValidateCamera(camera, world.robot);
+  } catch (const InputError& e) {
+    if (o.pixels != 0 && e.key() == "camera.output_pixels")
+      throw InputError("", 0, "--pixels", e.message());
+    throw;
+  }
   const render::SceneAppearance appearance =
       config::LoadAppearance(config::ResolveProjectPath(o.appearance));
 

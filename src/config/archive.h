@@ -471,13 +471,23 @@ class CheckArchive {
   /// False: checks between fields are the reader's.
   static constexpr bool kReads = false;
 
-  /// Checks one number field (lists are not checked).
+  /// Checks one number field (variable-length lists are not checked).
   template <class T>
   void Field(std::string_view key, T* value, const Check& check = {}) {
     if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) {
       if (problem_.empty() && !check.empty() && !check.Accepts(static_cast<double>(*value))) {
         key_ = prefix_ + std::string(key);
         problem_ = check.Message(fmt::format("{}", *value));
+      }
+    }
+  }
+  /// Checks every item of a fixed-size list ("item i: ..." as ReadArchive).
+  template <class T, std::size_t N>
+  void Field(std::string_view key, std::array<T, N>* value, const Check& check = {}) {
+    for (std::size_t i = 0; i < N && problem_.empty() && !check.empty(); ++i) {
+      if (!check.Accepts(static_cast<double>((*value)[i]))) {
+        key_ = prefix_ + std::string(key);
+        problem_ = fmt::format("item {}: {}", i, check.Message(fmt::format("{}", (*value)[i])));
       }
     }
   }

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <initializer_list>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -50,40 +51,46 @@ inline constexpr std::initializer_list<std::pair<const char*, render::CameraMode
     kCameraModelNames{{"idealised", render::CameraModel::kIdealised},
                       {"thesis_k213", render::CameraModel::kThesisK213}};
 
-/// The fields of `camera.iris` (config/archive.h); ranges are render::ValidateCamera's.
+/// The fields of `camera.iris` (config/archive.h) with their ranges; that max_integration_s is at
+/// least min_integration_s is CameraCrossProblem's.
 template <class Archive>
 void Serialize(Archive* a, CameraIris* s) {
   a->Field("enabled", &s->camera->iris);
-  a->Field("reference_integration_s", &s->camera->reference_integration_s);
-  a->Field("min_integration_s", &s->camera->min_integration_s);
-  a->Field("max_integration_s", &s->camera->max_integration_s);
-  a->Field("scene_weight", &s->camera->iris_scene_weight);
-  a->Field("scene_reference", &s->camera->iris_scene_reference);
-  a->Field("lag_s", &s->camera->iris_lag_s);
-  a->Field("frame_interval_s", &s->camera->iris_frame_interval_s);
-  a->Field("history_sd", &s->camera->iris_history_sd);
+  a->Field("reference_integration_s", &s->camera->reference_integration_s,
+           Check::LeftOpen(0.0, 1.0).With("(s)"));
+  a->Field("min_integration_s", &s->camera->min_integration_s, Check::Positive().With("(s)"));
+  a->Field("max_integration_s", &s->camera->max_integration_s, Check::Positive().With("(s)"));
+  a->Field("scene_weight", &s->camera->iris_scene_weight, Check::InRange(0.0, 1.0));
+  a->Field("scene_reference", &s->camera->iris_scene_reference, Check::Positive());
+  a->Field("lag_s", &s->camera->iris_lag_s, Check::InRange(0.0, 10.0).With("(s)"));
+  a->Field("frame_interval_s", &s->camera->iris_frame_interval_s,
+           Check::LeftOpen(0.0, 10.0).With("(s)"));
+  a->Field("history_sd", &s->camera->iris_history_sd,
+           Check::InRange(0.0, 3.0).With("(natural log of the reading)"));
 }
 
 /// The fields of `camera.response`.
 template <class Archive>
 void Serialize(Archive* a, CameraResponse* s) {
-  a->Field("knee", &s->camera->response_knee);
+  a->Field("knee", &s->camera->response_knee, Check::InRange(1.0, 255.0).With("(grey levels)"));
 }
 
 /// The fields of `camera.light`.
 template <class Archive>
 void Serialize(Archive* a, CameraLight* s) {
-  a->Field("gradient", &s->camera->light_gradient);
-  a->Field("gradient_deg", &s->camera->light_gradient_deg);
-  a->Field("robot_shadow_factor", &s->camera->robot_shadow_factor);
-  a->Field("robot_shadow_edge_m", &s->camera->robot_shadow_edge_m);
+  a->Field("gradient", &s->camera->light_gradient, Check::InRange(0.0, 1.0));
+  a->Field("gradient_deg", &s->camera->light_gradient_deg,
+           Check::InRange(-360.0, 360.0).With("(degrees)"));
+  a->Field("robot_shadow_factor", &s->camera->robot_shadow_factor, Check::InRange(0.0, 1.0));
+  a->Field("robot_shadow_edge_m", &s->camera->robot_shadow_edge_m,
+           Check::LeftOpen(0.0, 1.0).With("(m)"));
 }
 
 /// The fields of `camera.noise`.
 template <class Archive>
 void Serialize(Archive* a, CameraNoise* s) {
-  a->Field("prnu_sd", &s->camera->prnu_sd);
-  a->Field("temporal_sd", &s->camera->noise_sd);
+  a->Field("prnu_sd", &s->camera->prnu_sd, Check::InRange(0.0, 0.5));
+  a->Field("temporal_sd", &s->camera->noise_sd, Check::InRange(0.0, 64.0).With("(grey levels)"));
   a->Field("seed", &s->camera->seed);
 }
 
@@ -91,28 +98,31 @@ void Serialize(Archive* a, CameraNoise* s) {
 template <class Archive>
 void Serialize(Archive* a, CameraBlur* s) {
   a->Field("enabled", &s->camera->motion_blur);
-  a->Field("max_subframes", &s->camera->max_subframes);
-  a->Field("max_subframe_motion_px", &s->camera->max_subframe_motion_px);
-  a->Field("parallax_distance_m", &s->camera->parallax_distance_m);
+  a->Field("max_subframes", &s->camera->max_subframes, Check::InRange(1, 64));
+  a->Field("max_subframe_motion_px", &s->camera->max_subframe_motion_px,
+           Check::Positive().With("(pixels)"));
+  a->Field("parallax_distance_m", &s->camera->parallax_distance_m, Check::Positive().With("(m)"));
 }
 
-/// The fields of `camera:`.
+/// The fields of `camera:` with their ranges (checked even when absent: the robot's optics may
+/// come from `world.robot`); the checks between fields are CameraCrossProblem's.
 template <class Archive>
 void Serialize(Archive* a, CameraSection* s) {
   // ReadCameraConfig applies the model's values before this list is read, so keys beside
   // `model` override them.
   a->Enum("model", &s->camera->model, kCameraModelNames);
-  a->Field("height_m", &s->robot->camera_height_m);
-  a->Field("forward_m", &s->robot->camera_forward_m);
-  a->Field("fov_deg", &s->robot->camera_fov_deg);
-  a->Field("pixels", &s->robot->camera_pixels);
-  a->Field("vertical_spread_deg", &s->robot->camera_vertical_spread_deg);
+  a->Field("height_m", &s->robot->camera_height_m, Check::Open(0.0, 1.0).With("(m)"));
+  a->Field("forward_m", &s->robot->camera_forward_m, Check::Open(-0.2, 0.2).With("(m)"));
+  a->Field("fov_deg", &s->robot->camera_fov_deg, Check::LeftOpen(1.0, 120.0).With("(degrees)"));
+  a->Field("pixels", &s->robot->camera_pixels, Check::InRange(8, render::kMaxCameraPixels));
+  a->Field("vertical_spread_deg", &s->robot->camera_vertical_spread_deg,
+           Check::LeftOpen(0.0, 30.0).With("(degrees)"));
   a->Field("output_pixels", &s->camera->output_pixels);
-  a->Field("oversample", &s->camera->oversample);
-  a->Field("rows", &s->camera->rows);
-  a->Field("fill_factor", &s->camera->fill_factor);
-  a->Field("grey_weights", &s->camera->grey_weights);
-  a->Field("gain", &s->camera->gain);
+  a->Field("oversample", &s->camera->oversample, Check::InRange(1, 16));
+  a->Field("rows", &s->camera->rows, Check::InRange(1, 64));
+  a->Field("fill_factor", &s->camera->fill_factor, Check::LeftOpen(0.0, 1.0));
+  a->Field("grey_weights", &s->camera->grey_weights, Check::NonNegative());
+  a->Field("gain", &s->camera->gain, Check::Positive());
   for (const char* key : {"renderer", "gl"}) {  // `gl` is the older name of `renderer`
     if (Archive::kWrites && std::string_view(key) == "gl") continue;
     a->Enum(key, &s->camera->gl,
@@ -154,9 +164,21 @@ void Serialize(Archive* a, render::SceneAppearance* s) {
   a->Field("downward_light", &s->downward_light, Check::InRange(0.0, 1.0));
 }
 
+/// The first check between camera fields that fails: {key below `camera.`, message}, or
+/// nullopt. The pixel count is a multiple of 4, the output pixels are the full count or its 1/2
+/// or 1/4, the grey weights are not all zero, iris.max_integration_s >= iris.min_integration_s.
+std::optional<std::pair<std::string, std::string>> CameraCrossProblem(
+    const render::CameraParams& camera, const world::RobotParams& robot);
+
+/// Checks camera and optics parameters set in code (flags, a default camera): the ranges of the
+/// field lists above, then CameraCrossProblem. InputError without a line naming the key
+/// ("camera.fov_deg"). A camera made from these passes render::MakeLineCamera's invariant.
+void ValidateCamera(const render::CameraParams& camera, const world::RobotParams& robot);
+
 /// Reads a `camera:` mapping (the reader of that mapping) into the sensor parameters and the
-/// robot's camera fields; absent keys keep their values. Checks ranges (field of view, pixel
-/// counts, ...) and rejects unknown keys.
+/// robot's camera fields; absent keys keep their values. Checks every field's range (absent
+/// fields too: the robot's optics may come from `world.robot`) and CameraCrossProblem at the
+/// key's line, and rejects unknown keys.
 void ReadCameraConfig(ConfigReader& camera, render::CameraParams* params,
                       world::RobotParams* robot);
 

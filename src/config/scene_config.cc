@@ -16,7 +16,8 @@ SceneConfig LoadSceneConfig(const std::string& config_path, const std::vector<st
     ConfigReader section = root.Child("world");
     scene.world = ReadWorldParams(section);
   }
-  if (root.Has("camera")) {
+  {
+    // absent: an empty mapping, so that optics from `world.robot` are checked too
     ConfigReader section = root.Child("camera");
     ReadCameraConfig(section, &scene.camera, &scene.world.robot);
   }

@@ -13,15 +13,9 @@ namespace evoball::render {
 
 namespace {
 
-constexpr int kMaxPixels = 1024;
-
 // Overlap of [a, b] with [-h, h].
 double Overlap(double a, double b, double h) {
   return std::max(0.0, std::min(b, h) - std::max(a, -h));
-}
-
-void Check(bool ok, const std::string& key, const std::string& message) {
-  if (!ok) throw InputError("", 0, key, message);
 }
 
 }  // namespace
@@ -48,65 +42,6 @@ std::vector<world::Substep> SpinSubsteps(const Pose2& end, const Vec2& ball, dou
 int SubsampledSource(int i, int full_pixels, int output_pixels) noexcept {
   const int k = full_pixels / output_pixels;
   return i * k + k / 2;
-}
-
-void ValidateCamera(const CameraParams& c, const world::RobotParams& r) {
-  Check(r.camera_fov_deg > 1.0 && r.camera_fov_deg <= 120.0, "fov_deg",
-        "field of view must be in (1, 120] degrees, got " + std::to_string(r.camera_fov_deg));
-  Check(r.camera_pixels >= 8 && r.camera_pixels <= kMaxPixels, "pixels",
-        "pixel count must be in [8, 1024], got " + std::to_string(r.camera_pixels));
-  Check(r.camera_pixels % 4 == 0, "pixels",
-        "pixel count must be a multiple of 4 (for 1/2 and 1/4 sub-sampling), got " +
-            std::to_string(r.camera_pixels));
-  Check(r.camera_vertical_spread_deg > 0.0 && r.camera_vertical_spread_deg <= 30.0,
-        "vertical_spread_deg", "vertical spread must be in (0, 30] degrees");
-  Check(r.camera_height_m > 0.0 && r.camera_height_m < 1.0, "height_m",
-        "camera height must be in (0, 1) m");
-  Check(std::abs(r.camera_forward_m) < 0.2, "forward_m", "camera offset must be within 0.2 m");
-  const int full = r.camera_pixels;
-  Check(c.output_pixels == full || c.output_pixels * 2 == full || c.output_pixels * 4 == full,
-        "output_pixels",
-        "output pixels must be the full count or its 1/2 or 1/4 (" + std::to_string(full) + ", " +
-            std::to_string(full / 2) + " or " + std::to_string(full / 4) + "), got " +
-            std::to_string(c.output_pixels));
-  Check(c.oversample >= 1 && c.oversample <= 16, "oversample", "oversample must be in [1, 16]");
-  Check(c.rows >= 1 && c.rows <= 64, "rows", "rows must be in [1, 64]");
-  Check(c.fill_factor > 0.0 && c.fill_factor <= 1.0, "fill_factor",
-        "fill factor must be in (0, 1]");
-  double sum = 0.0;
-  for (double w : c.grey_weights) {
-    Check(w >= 0.0, "grey_weights", "grey weights must be non-negative");
-    sum += w;
-  }
-  Check(sum > 0.0, "grey_weights", "grey weights must not all be zero");
-  Check(c.gain > 0.0, "gain", "gain must be positive");
-  Check(c.min_integration_s > 0.0, "iris.min_integration_s", "must be positive");
-  Check(c.max_integration_s >= c.min_integration_s, "iris.max_integration_s",
-        "must be at least iris.min_integration_s");
-  Check(c.reference_integration_s > 0.0 && c.reference_integration_s <= 1.0,
-        "iris.reference_integration_s", "must be in (0, 1] s");
-  Check(c.iris_scene_weight >= 0.0 && c.iris_scene_weight <= 1.0, "iris.scene_weight",
-        "must be in [0, 1]");
-  Check(c.iris_scene_reference > 0.0, "iris.scene_reference", "must be positive");
-  Check(c.prnu_sd >= 0.0 && c.prnu_sd <= 0.5, "noise.prnu_sd", "must be in [0, 0.5]");
-  Check(c.noise_sd >= 0.0 && c.noise_sd <= 64.0, "noise.temporal_sd", "must be in [0, 64] levels");
-  Check(c.max_subframes >= 1 && c.max_subframes <= 64, "blur.max_subframes", "must be in [1, 64]");
-  Check(c.max_subframe_motion_px > 0.0, "blur.max_subframe_motion_px", "must be positive");
-  Check(c.parallax_distance_m > 0.0, "blur.parallax_distance_m", "must be positive");
-  Check(c.iris_lag_s >= 0.0 && c.iris_lag_s <= 10.0, "iris.lag_s", "must be in [0, 10] s");
-  Check(c.iris_frame_interval_s > 0.0 && c.iris_frame_interval_s <= 10.0, "iris.frame_interval_s",
-        "must be in (0, 10] s");
-  Check(c.iris_history_sd >= 0.0 && c.iris_history_sd <= 3.0, "iris.history_sd",
-        "must be in [0, 3] (natural log of the reading)");
-  Check(c.response_knee >= 1.0 && c.response_knee <= 255.0, "response.knee",
-        "must be in [1, 255] grey levels");
-  Check(c.light_gradient >= 0.0 && c.light_gradient <= 1.0, "light.gradient", "must be in [0, 1]");
-  Check(std::abs(c.light_gradient_deg) <= 360.0, "light.gradient_deg",
-        "must be in [-360, 360] degrees");
-  Check(c.robot_shadow_factor >= 0.0 && c.robot_shadow_factor <= 1.0, "light.robot_shadow_factor",
-        "must be in [0, 1]");
-  Check(c.robot_shadow_edge_m > 0.0 && c.robot_shadow_edge_m <= 1.0, "light.robot_shadow_edge_m",
-        "must be in (0, 1] m");
 }
 
 void ApplyCameraModel(CameraModel model, CameraParams* c) {
@@ -370,7 +305,7 @@ void ApplyResponse(const CameraParams& camera, const Lighting& lighting,
                    std::span<const double> prnu, double integration_s, Rng& rng,
                    Frame* out) noexcept {
   const int full = static_cast<int>(out->irradiance.size());
-  std::array<std::uint8_t, kMaxPixels> grey{};
+  std::array<std::uint8_t, kMaxCameraPixels> grey{};
   const double scale =
       255.0 * camera.gain * lighting.level * integration_s / camera.reference_integration_s;
   const bool noise = camera.noise_sd > 0.0;

@@ -52,11 +52,16 @@ bool ParseGlBackend(const std::string& text, GlBackend* backend) noexcept {
 std::unique_ptr<LineCamera> MakeLineCamera(const CameraParams& camera,
                                            const world::WorldParams& world,
                                            const SceneAppearance& appearance) {
-  try {
-    ValidateCamera(camera, world.robot);
-  } catch (const InputError& e) {
-    throw InputError(e.file(), e.line(), "camera." + e.key(), e.message());
-  }
+  const int full = world.robot.camera_pixels;
+  EVOBALL_CHECK(full >= 8 && full <= kMaxCameraPixels && full % 4 == 0 &&
+                    (camera.output_pixels == full || camera.output_pixels * 2 == full ||
+                     camera.output_pixels * 4 == full),
+                "camera pixels unchecked (config::ValidateCamera)");
+  EVOBALL_CHECK(camera.oversample >= 1 && camera.oversample <= 16 && camera.rows >= 1 &&
+                    camera.rows <= 64 && camera.max_subframes >= 1 && camera.max_subframes <= 64,
+                "camera sampling unchecked (config::ValidateCamera)");
+  EVOBALL_CHECK(world.robot.camera_fov_deg > 0.0 && world.robot.camera_fov_deg < 180.0,
+                "camera field of view unchecked (config::ValidateCamera)");
   switch (camera.gl) {
     case GlBackend::kOsMesa:
       return MakeOsMesaCamera(camera, world, appearance);

@@ -22,18 +22,16 @@ class RenderUnavailable : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Checks camera and optics parameters; throws InputError naming the offending key (the key
-/// names of the `camera:` config section, e.g. "camera.fov_deg").
-void ValidateCamera(const CameraParams& camera, const world::RobotParams& robot);
-
 /// Sets the iris range and lag, the response curve, the fixed-pattern gain and the light across
 /// the pitch to the named model's values (docs/camera.md gives each value and its source) and
 /// records the model; every other field is left as it is.
 void ApplyCameraModel(CameraModel model, CameraParams* camera);
 
 /// A camera with its own GL context of kind camera.gl, made and warmed up here (the first frame
-/// compiles llvmpipe's shaders, ~35 ms). Throws InputError for bad parameters,
-/// RenderUnavailable when no context can be made (auto: when neither OSMesa nor EGL works). The
+/// compiles llvmpipe's shaders, ~35 ms). Precondition: config::ValidateCamera accepts camera and
+/// world.robot (every config and flag path checks them there); the sizes the renderer relies on
+/// are checked again as an invariant (InvariantError). Throws RenderUnavailable when no context
+/// can be made (auto: when neither OSMesa nor EGL works). The
 /// libraries are $EVOBALL_OSMESA_LIBRARY or libOSMesa.so.8, $EVOBALL_EGL_LIBRARY or libEGL.so.1.
 std::unique_ptr<LineCamera> MakeLineCamera(const CameraParams& camera,
                                            const world::WorldParams& world,

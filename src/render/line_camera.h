@@ -80,6 +80,9 @@ enum class CameraModel : std::uint8_t {
   kThesisK213 = 1,  ///< the K213 as the thesis describes it (docs/camera.md, "thesis_k213")
 };
 
+/// The most pixels a line camera has (world::RobotParams::camera_pixels).
+inline constexpr int kMaxCameraPixels = 1024;
+
 /// Sensor-side parameters (the optics' geometry is in world::RobotParams: camera_height_m,
 /// camera_forward_m, camera_fov_deg, camera_pixels, camera_vertical_spread_deg).
 struct CameraParams {

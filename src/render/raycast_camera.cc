@@ -31,7 +31,7 @@ constexpr int kBallGrid = 3;     // shading grid of the impostor (cells per side
 constexpr int kBallSide = kBallGrid + 1;
 constexpr int kDiscTexels = 512;  // alpha texture of the impostor
 constexpr int kCoverageRows = 64;
-constexpr int kMaxRows = 64;  // rows a camera may have (ValidateCamera)
+constexpr int kMaxRows = 64;  // rows a camera may have (config::ValidateCamera)
 
 // A colour as the GL pipeline stores it (single precision).
 double AsFloat(double v) { return static_cast<double>(static_cast<float>(v)); }

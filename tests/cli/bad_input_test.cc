@@ -150,6 +150,12 @@ TEST_F(BadInputTest, FlagsOutOfRangeNameTheFlag) {
            {"--spin-dps", "[-3600, 3600]"}},
           {{"render", "--pose", "0.4,0.35,0", "--spin-dps", "1e9", "--out", strip}, {"--spin-dps"}},
           {{"render", "--pose", "0.4,0.35,0", "--seed", "-3", "--out", strip}, {"--seed"}},
+          // camera values from flags are checked by config::ValidateCamera, naming the flag
+          {{"render", "--pose", "0.4,0.35,0", "--set", "camera.pixels=32", "--set",
+            "camera.output_pixels=32", "--pixels", "64", "--out", strip},
+           {"key '--pixels'", "must be the full count or its 1/2 or 1/4 (32, 16 or 8), got 64"}},
+          {{"render", "--pose", "0.4,0.35,0", "--set", "camera.fov_deg=150", "--out", strip},
+           {"--set camera.fov_deg=150", "camera.fov_deg", "must be in (1, 120], got 150"}},
           {{"sensor", "characterise", "ball_detector", "--dataset", dir_ / "none", "--out",
             out + "/t.yaml", "--bins", "0"},
            {"--bins", "2..1000", "got 0"}},

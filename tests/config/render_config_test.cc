@@ -97,6 +97,78 @@ TEST(RenderConfig, OutOfRangeNamesKeyAndLine) {
   EXPECT_EQ(e.line(), 3);
 }
 
+TEST(RenderConfig, RangesAreTheFieldListsWithTheArchivesWording) {
+  InputError e = CameraError("camera:\n  fov_deg: 200\n");
+  EXPECT_EQ(e.message(), "must be in (1, 120], got 200 (degrees)");
+  e = CameraError("camera:\n  noise:\n    temporal_sd: 65\n");
+  EXPECT_EQ(e.key(), "camera.noise.temporal_sd");
+  EXPECT_EQ(e.line(), 3);
+  EXPECT_EQ(e.message(), "must be in [0, 64], got 65 (grey levels)");
+  e = CameraError("camera:\n  grey_weights: [0.2, -0.1, 0.3]\n");
+  EXPECT_EQ(e.key(), "camera.grey_weights");
+  EXPECT_EQ(e.message(), "item 1: must be >= 0, got -0.1");
+  e = CameraError("camera:\n  grey_weights: [0, 0, 0]\n");
+  EXPECT_EQ(e.message(), "must not all be zero");
+  EXPECT_EQ(e.line(), 2);
+  e = CameraError("camera:\n  pixels: 62\n");
+  EXPECT_EQ(e.key(), "camera.pixels");
+  EXPECT_EQ(e.message(), "must be a multiple of 4 (for 1/2 and 1/4 sub-sampling), got 62");
+  e = CameraError("camera:\n  light:\n    robot_shadow_edge_m: 0\n");
+  EXPECT_EQ(e.key(), "camera.light.robot_shadow_edge_m");
+  EXPECT_EQ(e.line(), 3);
+}
+
+TEST(RenderConfig, ValidateCameraChecksValuesSetInCode) {
+  render::CameraParams c;
+  world::RobotParams r;
+  EXPECT_NO_THROW(ValidateCamera(c, r));
+  render::ApplyCameraModel(render::CameraModel::kThesisK213, &c);
+  EXPECT_NO_THROW(ValidateCamera(c, r)) << "the thesis model's values are in range";
+  const auto error = [](const render::CameraParams& camera, const world::RobotParams& robot) {
+    try {
+      ValidateCamera(camera, robot);
+    } catch (const InputError& e) {
+      return std::string(e.key()) + ": " + e.message();
+    }
+    return std::string("no error");
+  };
+  r.camera_fov_deg = 0.0;
+  EXPECT_EQ(error(c, r), "camera.fov_deg: must be in (1, 120], got 0 (degrees)");
+  r = {};
+  c = {};
+  c.output_pixels = 24;
+  EXPECT_EQ(
+      error(c, r),
+      "camera.output_pixels: must be the full count or its 1/2 or 1/4 (64, 32 or 16), got 24");
+  c = {};
+  c.iris_lag_s = 11.0;
+  EXPECT_EQ(error(c, r), "camera.iris.lag_s: must be in [0, 10], got 11 (s)");
+  c = {};
+  c.grey_weights[2] = -1.0;
+  EXPECT_EQ(error(c, r), "camera.grey_weights: item 2: must be >= 0, got -1");
+  c = {};
+  c.max_integration_s = 0.5 * c.min_integration_s;
+  EXPECT_EQ(error(c, r).rfind("camera.iris.max_integration_s: must be at least", 0), 0u)
+      << error(c, r);
+}
+
+TEST(RenderConfig, OpticsSetOutsideTheCameraSectionAreCheckedWhenItIsRead) {
+  // `world.robot.camera_fov_deg` accepts (0, 180); the camera accepts (1, 120]
+  ConfigReader root = ConfigReader::FromString("camera:\n  gain: 1\n", "cam.yaml");
+  ConfigReader camera = root.Child("camera");
+  render::CameraParams p;
+  world::RobotParams robot;
+  robot.camera_fov_deg = 150.0;
+  try {
+    ReadCameraConfig(camera, &p, &robot);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "camera.fov_deg");
+    EXPECT_EQ(e.file(), "cam.yaml");
+    EXPECT_EQ(e.message(), "must be in (1, 120], got 150 (degrees)");
+  }
+}
+
 TEST(RenderConfig, RendererKeyPicksTheRayCasterAndGlIsItsOlderName) {
   for (const char* key : {"renderer", "gl"}) {
     ConfigReader root =

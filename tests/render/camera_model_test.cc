@@ -181,7 +181,6 @@ TEST(CameraModel, ThesisModelSetsItsValuesAndIdealisedRestoresTheDefaults) {
   EXPECT_GT(c.prnu_sd, CameraParams{}.prnu_sd);
   EXPECT_GT(c.light_gradient, 0.0);
   EXPECT_LT(c.robot_shadow_factor, 1.0);
-  ValidateCamera(c, world::RobotParams{});
   ApplyCameraModel(CameraModel::kIdealised, &c);
   CameraParams want;
   want.gain = 2.0;

@@ -639,24 +639,27 @@ TEST(LineCameraFactory, AutoPicksOsMesaWhenPresentElseEgl) {
   EXPECT_STREQ(cam->name(), RenderAvailable(GlBackend::kOsMesa, &why) ? "osmesa" : "egl");
 }
 
-TEST(LineCameraFactory, RejectsBadOpticsNamingTheKey) {
+// Bad values are refused where they are read (config::ValidateCamera, tests/config); the
+// factory checks the sizes the renderer relies on again, as an invariant.
+TEST(LineCameraFactory, UncheckedSizesBreakAnInvariant) {
   world::WorldParams w;
   CameraParams c;
+  c.gl = GlBackend::kRaycast;
   w.robot.camera_fov_deg = 0.0;
-  try {
-    MakeLineCamera(c, w, SceneAppearance{});
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.key(), "camera.fov_deg");
-  }
+  EXPECT_THROW(MakeLineCamera(c, w, SceneAppearance{}), InvariantError);
   w = {};
   c.output_pixels = 24;
-  try {
-    MakeLineCamera(c, w, SceneAppearance{});
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.key(), "camera.output_pixels");
-  }
+  EXPECT_THROW(MakeLineCamera(c, w, SceneAppearance{}), InvariantError);
+  c = {};
+  c.gl = GlBackend::kRaycast;
+  w.robot.camera_pixels = 2000;
+  EXPECT_THROW(MakeLineCamera(c, w, SceneAppearance{}), InvariantError);
+  w = {};
+  c.rows = 0;
+  EXPECT_THROW(MakeLineCamera(c, w, SceneAppearance{}), InvariantError);
+  c = {};
+  c.gl = GlBackend::kRaycast;
+  EXPECT_NE(MakeLineCamera(c, w, SceneAppearance{}), nullptr);
 }
 
 // Without a library each backend says what to install; auto says both.
