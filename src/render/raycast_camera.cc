@@ -19,6 +19,10 @@
 #include <cmath>
 #include <vector>
 
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#endif
+
 #include "core/error.h"
 #include "render/camera_model.h"
 #include "render/view_camera.h"
@@ -68,11 +72,198 @@ struct Impostor {
   std::array<double, kBallSide * kBallSide> grey{};  // vertex colours, row-major in v
 };
 
+// The per-camera constants of the vectorised column kernel (the scene without the ball).
+struct ColumnScene {
+  int columns = 0;                      // rendered columns (the buffers hold a multiple of 8)
+  const double* column_tan = nullptr;   // tan of each column's direction (+ right), padded
+  const double* prefix = nullptr;       // prefix[k]: weight of rows 0..k-1 (16 entries or more)
+  int prefix_size = 0;                  // rows + 1
+  const double* stripe_grey = nullptr;  // grey of each goal stripe (16 entries or more)
+  int n_stripes = 0;
+  const double* row_weight = nullptr;                // weight of each row
+  double goal_lo = 0.0, goal_hi = 0.0;               // goal's y extent, m
+  double inv_stripe = 0.0;                           // 1 / stripe width, 1/m
+  double wall_h = 0.0, goal_h = 0.0;                 // m
+  double row_scale = 0.0, row_offset = 0.0;          // row index = tan row_scale + row_offset
+  double rows = 0.0;                                 // row count
+  double floor = 0.0, wall = 0.0, background = 0.0;  // greys
+};
+
+// The kernel's per-column buffers (multiples of 8 long): the sum over rows, and for the ball's
+// pass the horizontal direction, the grey above the floor up to kg (the goal stripe's or the
+// wall's) and the row counts below the floor's edge, the goal's top and the wall's top.
+struct ColumnBuffers {
+  double* sum = nullptr;
+  double* dx = nullptr;
+  double* dy = nullptr;
+  double* stripe = nullptr;
+  double* kb = nullptr;
+  double* kg = nullptr;
+  double* kt = nullptr;
+};
+
+// The ball for the kernel: its impostor, its rows' products (BallSampleAt) and the columns
+// [column_lo, column_hi) whose planes may meet it.
+struct ColumnBall {
+  const Impostor* imp = nullptr;  // null: no ball in the view
+  const double* az_tr = nullptr;
+  const double* du_tr = nullptr;
+  const double* dv_tr = nullptr;
+  int column_lo = 0, column_hi = 0;
+};
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#define EVOBALL_RAYCAST_AVX512 1
+
+// Eight columns at a time, in GCC's vector extensions (arithmetic, comparisons and selects lane
+// by lane, with the scalar code's IEEE operations in its order: the same bits) and AVX-512
+// intrinsics for rounding and table look-ups. Row counts are kept as doubles (small integers).
+using V8d = double __attribute__((vector_size(64)));
+using V8l = long long __attribute__((vector_size(64)));
+using V8dUnaligned = double __attribute__((vector_size(64), aligned(8)));
+
+#define EVOBALL_AVX512_INLINE __attribute__((target("avx512f,avx512dq"), always_inline)) inline
+
+EVOBALL_AVX512_INLINE V8d Load(const double* p) noexcept {
+  return *reinterpret_cast<const V8dUnaligned*>(p);
+}
+EVOBALL_AVX512_INLINE void Store(double* p, V8d v) noexcept {
+  *reinterpret_cast<V8dUnaligned*>(p) = v;
+}
+EVOBALL_AVX512_INLINE V8d Splat(double v) noexcept { return V8d{} + v; }
+EVOBALL_AVX512_INLINE V8d Select(V8l m, V8d a, V8d b) noexcept { return m ? a : b; }
+// Truncation towards zero (cvttpd2qq, as the scalar cast) and back.
+EVOBALL_AVX512_INLINE V8l TruncInt(V8d v) noexcept { return __builtin_convertvector(v, V8l); }
+EVOBALL_AVX512_INLINE V8d ToDouble(V8l v) noexcept { return __builtin_convertvector(v, V8d); }
+EVOBALL_AVX512_INLINE V8d Abs(V8d v) noexcept {
+  return reinterpret_cast<V8d>(reinterpret_cast<V8l>(v) & 0x7fffffffffffffffLL);
+}
+EVOBALL_AVX512_INLINE bool Any(V8l m) noexcept {
+  return _mm512_test_epi64_mask(reinterpret_cast<__m512i>(m), reinterpret_cast<__m512i>(m)) != 0;
+}
+// table[index] per lane: a two-register permute for tables of up to 16 entries, else a gather.
+EVOBALL_AVX512_INLINE V8d Lookup(const double* table, int size, V8l index) noexcept {
+  if (size <= 16) {
+    return reinterpret_cast<V8d>(_mm512_permutex2var_pd(
+        reinterpret_cast<__m512d>(Load(table)), reinterpret_cast<__m512i>(index),
+        reinterpret_cast<__m512d>(Load(table + 8))));
+  }
+  return reinterpret_cast<V8d>(_mm512_mask_i64gather_pd(
+      _mm512_setzero_pd(), 0xff, reinterpret_cast<__m512i>(index), table, sizeof(double)));
+}
+// RaycastCamera::RowsBelow lane by lane: i + (q > i) for q in [0, rows] is ceil(q).
+EVOBALL_AVX512_INLINE V8d RowsBelowV(const ColumnScene& sc, V8d t) noexcept {
+  const V8d q = t * sc.row_scale + sc.row_offset;
+  const V8d qc = Select(q > 0.0, Select(q < sc.rows, q, Splat(sc.rows)), Splat(0.0));
+  return reinterpret_cast<V8d>(_mm512_maskz_roundscale_pd(
+      0xff, reinterpret_cast<__m512d>(qc), _MM_FROUND_TO_POS_INF | _MM_FROUND_NO_EXC));
+}
+
+// PlainColumnsScalar's column sums, eight columns at a time.
+__attribute__((target("avx512f,avx512dq"))) void PlainColumnsAvx512(
+    const ColumnScene& sc, const Eye& eye, const ColumnBall& cb,
+    const ColumnBuffers& out) noexcept {
+  const double ch = eye.z;
+  const double floor_t = -ch, top_t = sc.wall_h - ch, goal_t = sc.goal_h - ch;
+  const bool goal_lower = sc.goal_h < sc.wall_h;
+  const V8l last_stripe = V8l{} + (sc.n_stripes - 1);
+  for (int c = 0; c < sc.columns; c += 8) {
+    const V8d tc = Load(sc.column_tan + c);
+    const V8d dx = eye.c + tc * eye.s, dy = eye.s - tc * eye.c;
+    const V8d ax = Select(dx > 0.0, dx * eye.inv_east, -dx * eye.inv_west);
+    const V8d ay = Select(dy > 0.0, dy * eye.inv_north, -dy * eye.inv_south);
+    const V8d m = Select(ax < ay, ay, ax);
+    const V8d inv_t = Select(m < 1e-12, Splat(1e-12), m);
+    const V8d gy = eye.y + dy / ax;
+    const V8l at_goal = (dx > 0.0) & (ax >= ay) & (gy >= sc.goal_lo) & (gy <= sc.goal_hi);
+    const V8l phase = TruncInt(Select(at_goal, (gy - sc.goal_lo) * sc.inv_stripe, Splat(0.0)));
+    const V8l goal = phase < last_stripe ? phase : last_stripe;
+    const V8d kb = RowsBelowV(sc, floor_t * inv_t);
+    const V8d kt = RowsBelowV(sc, top_t * inv_t);
+    const V8d kg = goal_lower ? Select(at_goal, RowsBelowV(sc, goal_t * inv_t), kt) : kt;
+    const V8d wb = Lookup(sc.prefix, sc.prefix_size, TruncInt(kb));
+    const V8d wt = Lookup(sc.prefix, sc.prefix_size, TruncInt(kt));
+    const V8d wg = Lookup(sc.prefix, sc.prefix_size, TruncInt(kg));
+    const V8d sg = Lookup(sc.stripe_grey, sc.n_stripes, goal);
+    const V8d base = sc.floor * wb + sc.background * (1.0 - wt);
+    const V8d with_goal = sg * (wg - wb) + sc.wall * (wt - wg);
+    const V8d without_goal = sc.wall * (wt - wb);
+    Store(out.sum + c, base + Select(at_goal, with_goal, without_goal));
+    Store(out.dx + c, dx);
+    Store(out.dy + c, dy);
+    Store(out.stripe + c, Select(at_goal, sg, Splat(sc.wall)));
+    Store(out.kb + c, kb);
+    Store(out.kg + c, kg);
+    Store(out.kt + c, kt);
+  }
+  if (cb.imp == nullptr || cb.column_hi <= cb.column_lo) return;
+  const Impostor& imp = *cb.imp;
+  const double bx = imp.centre.x() - eye.x, by = imp.centre.y() - eye.y;
+  const V8d lane = V8d{0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0};
+  constexpr double kSure = (1.0 - 1.0 / 128.0) * (1.0 - 1.0 / 128.0);
+  constexpr double kHalf = 0.5 * kDiscTexels;
+  const V8l texel_max = V8l{} + (kDiscTexels - 1), grid_max = V8l{} + (kBallGrid - 1);
+  const double* g = imp.grey.data();
+  for (int c = cb.column_lo & ~7; c < cb.column_hi; c += 8) {
+    const V8d dx = Load(out.dx + c), dy = Load(out.dy + c);
+    const V8d cross = bx * dy - by * dx;
+    const V8d along = bx * dx + by * dy;
+    const V8d col = lane + c;
+    const V8l near = (along > 0.0) & (cross * cross <= imp.reach2 * (dx * dx + dy * dy)) &
+                     (col >= cb.column_lo) & (col < cb.column_hi);
+    if (!Any(near)) continue;
+    const V8d col_axis = imp.axis.x() * dx + imp.axis.y() * dy;
+    const V8d col_u = (imp.e1.x() * dx + imp.e1.y() * dy) * imp.inv_radius;
+    const V8d col_v = (imp.e2.x() * dx + imp.e2.y() * dy) * imp.inv_radius;
+    const V8d kb = Load(out.kb + c), kg = Load(out.kg + c), kt = Load(out.kt + c);
+    const V8d stripe = Load(out.stripe + c);
+    V8d sum = Load(out.sum + c);
+    for (int r = imp.row_lo; r < imp.row_hi; ++r) {
+      const V8d den = -(col_axis + cb.az_tr[r]);
+      const V8d s = -imp.k / den;
+      const V8d u = imp.u0 + s * (col_u + cb.du_tr[r]);
+      const V8d v = imp.v0 + s * (col_v + cb.dv_tr[r]);
+      const V8l inside = near & (den > 0.0) & (s >= kNear) & (Abs(u) <= 1.0) & (Abs(v) <= 1.0);
+      if (!Any(inside)) continue;
+      const V8d uc = Select(inside, u, Splat(0.0)), vc = Select(inside, v, Splat(0.0));
+      V8l hit = inside;
+      // nearest texel of the alpha disc (BallSampleAt), only near the rim
+      const V8l rim = uc * uc + vc * vc > kSure;
+      if (Any(rim)) {
+        const V8l ti0 = TruncInt(0.5 * (uc + 1.0) * double{kDiscTexels});
+        const V8l tj0 = TruncInt(0.5 * (vc + 1.0) * double{kDiscTexels});
+        const V8d tx = ToDouble(ti0 < texel_max ? ti0 : texel_max) + 0.5 - kHalf;
+        const V8d ty = ToDouble(tj0 < texel_max ? tj0 : texel_max) + 0.5 - kHalf;
+        hit &= ~(rim & (tx * tx + ty * ty > kHalf * kHalf));
+      }
+      // shading (BallSampleAt)
+      const V8d gu = (uc + 1.0) * (0.5 * kBallGrid), gv = (vc + 1.0) * (0.5 * kBallGrid);
+      const V8l gi0 = TruncInt(gu), gj0 = TruncInt(gv);
+      const V8l gi = gi0 < grid_max ? gi0 : grid_max;
+      const V8l gj = gj0 < grid_max ? gj0 : grid_max;
+      const V8d fu = gu - ToDouble(gi), fv = gv - ToDouble(gj);
+      const V8l cell = gj * kBallSide + gi;
+      const V8d c00 = Lookup(g, 16, cell), c11 = Lookup(g, 16, cell + (kBallSide + 1));
+      const V8d side = Select(fu >= fv, Lookup(g, 16, cell + 1), Lookup(g, 16, cell + kBallSide));
+      const V8d lo = Select(fv < fu, fv, fu);
+      const V8d grey = c00 + Abs(fu - fv) * (side - c00) + lo * (c11 - c00);
+      // the scene's grey at this row (SceneGrey)
+      const double rd = r;
+      const V8d wall = Select(rd < kg, stripe, Splat(sc.wall));
+      const V8d scene =
+          Select(rd < kb, Splat(sc.floor), Select(rd >= kt, Splat(sc.background), wall));
+      sum += Select(hit, sc.row_weight[r] * (grey - scene), Splat(0.0));
+    }
+    Store(out.sum + c, sum);
+  }
+}
+#endif
+
 class RaycastCamera final : public ViewCamera {
  public:
   RaycastCamera(const CameraParams& camera, const world::WorldParams& world,
-                const SceneAppearance& appearance, const Vec2& shift)
-      : ViewCamera(camera, world, appearance) {
+                const SceneAppearance& appearance, const Vec2& shift, RaycastIsa isa)
+      : ViewCamera(camera, world, appearance), vector_(UseAvx512(isa)) {
     const world::PitchParams& pitch = world_.pitch;
     length_ = pitch.length_m;
     width_ = pitch.width_m;
@@ -102,6 +293,7 @@ class RaycastCamera final : public ViewCamera {
     for (int r = 0; r < rows_; ++r) prefix_[r + 1] = prefix_[r] + optics_.row_weight[r];
     row_scale_ = 0.5 * rows_ / optics_.tan_half_v;
     row_offset_ = 0.5 * (rows_ - 1) - shift.y();
+    shift_x_ = shift.x();
     column_tan_ = optics_.column_tan;
     row_tan_ = optics_.row_tan;
     if (shift.x() != 0.0 || shift.y() != 0.0) {
@@ -111,6 +303,7 @@ class RaycastCamera final : public ViewCamera {
         row_tan_[r] = optics_.tan_half_v * (-1.0 + (2.0 * (r + shift.y()) + 1.0) / rows_);
     }
     column_sum_.resize(static_cast<std::size_t>(columns_));
+    if (vector_) SetUpVectorKernel();
     double widest = 0.0;
     for (double tc : column_tan_) widest = std::max(widest, std::abs(tc));
     column_stretch_ = std::sqrt(1.0 + widest * widest) * (1.0 + 1e-9);
@@ -119,6 +312,47 @@ class RaycastCamera final : public ViewCamera {
       for (int gi = 0; gi < kBallSide; ++gi)
         grid_len_[gj * kBallSide + gi] =
             std::hypot(-1.0 + 2.0 * gi / kBallGrid, -1.0 + 2.0 * gj / kBallGrid);
+  }
+
+  // Whether the camera runs the vectorised kernel for isa (kAuto: when this machine can).
+  static bool UseAvx512(RaycastIsa isa) noexcept {
+    if (isa == RaycastIsa::kAuto) isa = RaycastIsa::kAvx512;
+    return isa == RaycastIsa::kAvx512 && RaycastIsaSupported(RaycastIsa::kAvx512);
+  }
+
+  // The vectorised kernel's padded copies, buffers and scene.
+  void SetUpVectorKernel() {
+    const auto padded = static_cast<std::size_t>((columns_ + 7) / 8 * 8);
+    padded_tan_.assign(padded, column_tan_.back());
+    std::copy(column_tan_.begin(), column_tan_.end(), padded_tan_.begin());
+    padded_prefix_.assign(std::max<std::size_t>(16, prefix_.size()), prefix_.back());
+    std::copy(prefix_.begin(), prefix_.end(), padded_prefix_.begin());
+    padded_stripe_grey_.assign(std::max<std::size_t>(16, stripe_grey_.size()), 0.0);
+    std::copy(stripe_grey_.begin(), stripe_grey_.end(), padded_stripe_grey_.begin());
+    column_sum_.resize(padded);
+    for (std::vector<double>* v :
+         {&column_dx_, &column_dy_, &column_stripe_, &column_kb_, &column_kg_, &column_kt_})
+      v->resize(padded);
+    scene_.columns = columns_;
+    scene_.column_tan = padded_tan_.data();
+    scene_.prefix = padded_prefix_.data();
+    scene_.prefix_size = static_cast<int>(prefix_.size());
+    scene_.stripe_grey = padded_stripe_grey_.data();
+    scene_.n_stripes = n_stripes_;
+    scene_.row_weight = optics_.row_weight.data();
+    scene_.goal_lo = goal_lo_;
+    scene_.goal_hi = goal_hi_;
+    scene_.inv_stripe = inv_stripe_;
+    scene_.wall_h = wall_h_;
+    scene_.goal_h = goal_h_;
+    scene_.row_scale = row_scale_;
+    scene_.row_offset = row_offset_;
+    scene_.rows = rows_;
+    scene_.floor = floor_grey_;
+    scene_.wall = wall_grey_;
+    scene_.background = background_;
+    buffers_ = {column_sum_.data(), column_dx_.data(), column_dy_.data(), column_stripe_.data(),
+                column_kb_.data(),  column_kg_.data(), column_kt_.data()};
   }
 
   void Coverage(const Pose2& robot, const Vec2* ball, SceneObject object, double half_height_deg,
@@ -238,6 +472,28 @@ class RaycastCamera final : public ViewCamera {
 
   // column_sum_ for one view without shaded patches.
   void PlainColumns(const CameraPlacement& cam, const Impostor& imp) noexcept {
+#ifdef EVOBALL_RAYCAST_AVX512
+    if (vector_) {
+      const Eye eye = EyeOf(cam);
+      ColumnBall ball;
+      if (imp.visible) {
+        for (int r = 0; r < rows_; ++r) {
+          row_az_[r] = imp.axis.z() * row_tan_[r];
+          row_du_[r] = imp.du * row_tan_[r];
+          row_dv_[r] = imp.dv * row_tan_[r];
+        }
+        ball = {&imp, row_az_.data(), row_du_.data(), row_dv_.data(), 0, columns_};
+        ColumnsNearBall(eye, imp, &ball);
+      }
+      PlainColumnsAvx512(scene_, eye, ball, buffers_);
+      return;
+    }
+#endif
+    PlainColumnsScalar(cam, imp);
+  }
+
+  // column_sum_ for one view without shaded patches, one column at a time.
+  void PlainColumnsScalar(const CameraPlacement& cam, const Impostor& imp) noexcept {
     const Eye eye = EyeOf(cam);
     const double cx = eye.x, cy = eye.y, ch = eye.z;
     const double* w = prefix_.data();
@@ -276,6 +532,32 @@ class RaycastCamera final : public ViewCamera {
       }
       column_sum_[col] = sum;
     }
+  }
+
+  // Bounds the columns whose planes can meet the impostor (ColumnMeetsBall: within the angle
+  // asin(reach / d) of the ball's direction), with a margin of two columns; all columns when the
+  // ball is beside or behind the camera.
+  void ColumnsNearBall(const Eye& eye, const Impostor& imp, ColumnBall* ball) const noexcept {
+    const double bx = imp.centre.x() - eye.x, by = imp.centre.y() - eye.y;
+    const double ahead = bx * eye.c + by * eye.s;
+    const double right = bx * eye.s - by * eye.c;  // along +tan_c
+    const double d2 = bx * bx + by * by;
+    if (!(ahead > 0.0) || !(d2 > 2.0 * imp.reach2)) return;
+    const double t0 = right / ahead;
+    const double ta = std::sqrt(imp.reach2 / (d2 - imp.reach2));
+    const double lo_den = 1.0 + t0 * ta, hi_den = 1.0 - t0 * ta;
+    const double to_column = 0.5 * columns_ / optics_.tan_half_h;
+    const double centre = 0.5 * columns_ - 0.5;
+    const double margin = 2.0 + std::abs(shift_x_);  // columns
+    if (lo_den > 0.1) {
+      const double c = ((t0 - ta) / lo_den) * to_column + centre - margin;
+      if (c > 0.0) ball->column_lo = c < columns_ ? static_cast<int>(c) : columns_;
+    }
+    if (hi_den > 0.1) {
+      const double c = ((t0 + ta) / hi_den) * to_column + centre + margin + 1.0;
+      if (c < columns_) ball->column_hi = c > 0.0 ? static_cast<int>(c) : 0;
+    }
+    if (ball->column_hi < ball->column_lo) ball->column_hi = ball->column_lo;
   }
 
   // column_sum_ for one view with shaded patches: every sample scaled by the patch factor at
@@ -463,7 +745,15 @@ class RaycastCamera final : public ViewCamera {
   std::vector<double> column_tan_, row_tan_;  // sample directions (optics_, shifted)
   std::vector<double> column_sum_;
   std::array<double, kMaxRows> row_az_{}, row_du_{},
-      row_dv_{};                 // a view's row products (BallSampleAt)
+      row_dv_{};  // a view's row products (BallSampleAt)
+  // the vectorised kernel's copies (padded to multiples of 8 and tables to 16 entries) and
+  // per-column buffers
+  bool vector_ = false;  // whether PlainColumns runs the vectorised kernel
+  std::vector<double> padded_tan_, padded_prefix_, padded_stripe_grey_;
+  std::vector<double> column_dx_, column_dy_, column_stripe_, column_kb_, column_kg_, column_kt_;
+  ColumnScene scene_;            // the kernel's view of the scene (pointers into this camera)
+  ColumnBuffers buffers_;        // the kernel's buffers (pointers into this camera)
+  double shift_x_ = 0.0;         // sample shift along the row, rendered columns
   double column_stretch_ = 1.0;  // sqrt(1 + tc^2) of the widest column, a little over
   double grid_inner_ = 0.0;      // radius of the impostor grid's inner vertices (disc radii)
   std::array<double, kBallSide * kBallSide> grid_len_{};  // radius of each grid vertex
@@ -471,11 +761,25 @@ class RaycastCamera final : public ViewCamera {
 
 }  // namespace
 
+bool RaycastIsaSupported(RaycastIsa isa) noexcept {
+  switch (isa) {
+    case RaycastIsa::kAuto:
+    case RaycastIsa::kBaseline:
+      return true;
+#ifdef EVOBALL_RAYCAST_AVX512
+    case RaycastIsa::kAvx512:
+      return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq");
+#endif
+    default:
+      return false;
+  }
+}
+
 std::unique_ptr<LineCamera> MakeRaycastCamera(const CameraParams& camera,
                                               const world::WorldParams& world,
                                               const SceneAppearance& appearance,
-                                              const Vec2& sample_shift) {
-  return std::make_unique<RaycastCamera>(camera, world, appearance, sample_shift);
+                                              const Vec2& sample_shift, RaycastIsa isa) {
+  return std::make_unique<RaycastCamera>(camera, world, appearance, sample_shift, isa);
 }
 
 }  // namespace evoball::render
