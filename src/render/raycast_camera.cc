@@ -159,6 +159,29 @@ EVOBALL_AVX512_INLINE V8d RowsBelowV(const ColumnScene& sc, V8d t) noexcept {
       0xff, reinterpret_cast<__m512d>(qc), _MM_FROUND_TO_POS_INF | _MM_FROUND_NO_EXC));
 }
 
+// irradiance[p] += weight[2p] sum[2p], then += weight[2p+1] sum[2p+1] (RenderViews' sums for
+// two columns per pixel, in its order), eight pixels at a time; pixels a multiple of 8.
+__attribute__((target("avx512f,avx512dq"))) void AddColumnPairs(const double* weight,
+                                                                const double* sum, int pixels,
+                                                                double* irradiance) noexcept {
+  const __m512i even = _mm512_set_epi64(14, 12, 10, 8, 6, 4, 2, 0);
+  const __m512i odd = _mm512_set_epi64(15, 13, 11, 9, 7, 5, 3, 1);
+  for (int p = 0; p < pixels; p += 8) {
+    const __m512d w0 = reinterpret_cast<__m512d>(Load(weight + 2 * p));
+    const __m512d w1 = reinterpret_cast<__m512d>(Load(weight + 2 * p + 8));
+    const __m512d s0 = reinterpret_cast<__m512d>(Load(sum + 2 * p));
+    const __m512d s1 = reinterpret_cast<__m512d>(Load(sum + 2 * p + 8));
+    const V8d we = reinterpret_cast<V8d>(_mm512_permutex2var_pd(w0, even, w1));
+    const V8d wo = reinterpret_cast<V8d>(_mm512_permutex2var_pd(w0, odd, w1));
+    const V8d se = reinterpret_cast<V8d>(_mm512_permutex2var_pd(s0, even, s1));
+    const V8d so = reinterpret_cast<V8d>(_mm512_permutex2var_pd(s0, odd, s1));
+    V8d e = Load(irradiance + p);
+    e += we * se;
+    e += wo * so;
+    Store(irradiance + p, e);
+  }
+}
+
 // PlainColumnsScalar's column sums, eight columns at a time.
 __attribute__((target("avx512f,avx512dq"))) void PlainColumnsAvx512(
     const ColumnScene& sc, const Eye& eye, const ColumnBall& cb,
@@ -351,6 +374,8 @@ class RaycastCamera final : public ViewCamera {
     scene_.floor = floor_grey_;
     scene_.wall = wall_grey_;
     scene_.background = background_;
+    pairs_ = camera_.oversample == 2 && optics_.pixels % 8 == 0;
+    for (int c = 0; c < columns_ && pairs_; ++c) pairs_ = optics_.column_pixel[c] == c / 2;
     buffers_ = {column_sum_.data(), column_dx_.data(), column_dy_.data(), column_stripe_.data(),
                 column_kb_.data(),  column_kg_.data(), column_kt_.data()};
   }
@@ -411,6 +436,13 @@ class RaycastCamera final : public ViewCamera {
       } else {
         PlainColumns(v.camera, imp);
       }
+#ifdef EVOBALL_RAYCAST_AVX512
+      if (pairs_) {
+        AddColumnPairs(optics_.column_weight.data(), column_sum_.data(), optics_.pixels,
+                       irradiance_.data());
+        continue;
+      }
+#endif
       for (int col = 0; col < columns_; ++col)
         irradiance_[optics_.column_pixel[col]] += optics_.column_weight[col] * column_sum_[col];
     }
@@ -749,6 +781,7 @@ class RaycastCamera final : public ViewCamera {
   // the vectorised kernel's copies (padded to multiples of 8 and tables to 16 entries) and
   // per-column buffers
   bool vector_ = false;  // whether PlainColumns runs the vectorised kernel
+  bool pairs_ = false;   // whether RenderViews adds the columns with AddColumnPairs
   std::vector<double> padded_tan_, padded_prefix_, padded_stripe_grey_;
   std::vector<double> column_dx_, column_dy_, column_stripe_, column_kb_, column_kg_, column_kt_;
   ColumnScene scene_;            // the kernel's view of the scene (pointers into this camera)
