@@ -180,30 +180,38 @@ Optics MakeOptics(const CameraParams& camera, const world::RobotParams& robot) {
 }
 
 CameraPlacement PlaceCamera(const world::RobotParams& robot, const Pose2& pose) noexcept {
-  const Vec2 p = pose.ToWorld({robot.camera_forward_m, 0.0});
-  return {Vec3(p.x(), p.y(), robot.camera_height_m), pose.theta};
+  // Pose2::ToWorld({camera_forward_m, 0}), with its cosine and sine kept
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  const double f = robot.camera_forward_m;
+  const Vec2 p(pose.x + c * f - s * 0.0, pose.y + s * f + c * 0.0);
+  return {Vec3(p.x(), p.y(), robot.camera_height_m), pose.theta, c, s};
 }
 
 bool SeeBallDisc(const CameraPlacement& cam, const Vec2& ball_xy, double radius_m,
                  double tan_half_h, double tan_v, BallDisc* disc) noexcept {
+  return SeeBallDiscAngles(cam, ball_xy, radius_m, std::atan(tan_half_h), tan_v,
+                           tan_v >= 0.0 ? std::atan(tan_v) : 0.0, disc);
+}
+
+bool SeeBallDiscAngles(const CameraPlacement& cam, const Vec2& ball_xy, double radius_m,
+                       double half_h_rad, double tan_v, double half_v_rad,
+                       BallDisc* disc) noexcept {
   const double r = radius_m;
   const Vec3 centre(ball_xy.x(), ball_xy.y(), r);
   const Vec3 to_cam = cam.position - centre;
   const double d = to_cam.norm();
   if (d <= r * 1.001) return false;
   const double radius_angle = std::asin(r / d);
-  const Vec3 forward(std::cos(cam.yaw), std::sin(cam.yaw), 0.0);
+  const Vec3 forward(cam.cos_yaw, cam.sin_yaw, 0.0);
   const Vec3 rel = centre - cam.position;
   const double ahead = rel.dot(forward);
   const double side = rel.dot(Vec3(-forward.y(), forward.x(), 0.0));
   const double azimuth = std::atan2(side, ahead);
-  const double half_h = std::atan(tan_half_h);
-  if (std::abs(azimuth) - radius_angle > half_h + DegToRad(2.0)) return false;
+  if (std::abs(azimuth) - radius_angle > half_h_rad + DegToRad(2.0)) return false;
   if (tan_v >= 0.0) {
     const double elevation = std::atan2(rel.z(), std::hypot(rel.x(), rel.y()));
-    const double half_v = std::atan(tan_v);
-    if (elevation + radius_angle < -half_v - DegToRad(0.5)) return false;
-    if (elevation - radius_angle > half_v + DegToRad(0.5)) return false;
+    if (elevation + radius_angle < -half_v_rad - DegToRad(0.5)) return false;
+    if (elevation - radius_angle > half_v_rad + DegToRad(0.5)) return false;
   }
   disc->centre = centre;
   disc->axis = to_cam / d;

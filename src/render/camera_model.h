@@ -36,9 +36,12 @@ Optics MakeOptics(const CameraParams& camera, const world::RobotParams& robot);
 struct CameraPlacement {
   Vec3 position{0.0, 0.0, 0.0};  ///< optical centre, m
   double yaw = 0.0;              ///< viewing direction, rad (counter-clockwise from +x)
+  double cos_yaw = 1.0;          ///< std::cos(yaw)
+  double sin_yaw = 0.0;          ///< std::sin(yaw)
 };
 
-/// The camera for a robot pose (camera_forward_m ahead of the axis, camera_height_m up).
+/// The camera for a robot pose (camera_forward_m ahead of the axis, camera_height_m up), with the
+/// cosine and sine of its yaw.
 CameraPlacement PlaceCamera(const world::RobotParams& robot, const Pose2& pose) noexcept;
 
 /// The ball as a camera sees it: the tangent circle of the visible cap, on which both cameras
@@ -58,6 +61,10 @@ struct BallDisc {
 /// (tan_v >= 0 only) beyond the vertical band atan(tan_v) + 0.5 deg.
 bool SeeBallDisc(const CameraPlacement& cam, const Vec2& ball_xy, double radius_m,
                  double tan_half_h, double tan_v, BallDisc* disc) noexcept;
+/// SeeBallDisc with the half-fields as angles, rad: half_h_rad = atan(tan_half_h) and
+/// half_v_rad = atan(tan_v) (unused when tan_v < 0); the same result, two atan calls fewer.
+bool SeeBallDiscAngles(const CameraPlacement& cam, const Vec2& ball_xy, double radius_m,
+                       double half_h_rad, double tan_v, double half_v_rad, BallDisc* disc) noexcept;
 
 /// Robot pose at time t_s, linear between substeps (shortest way round for the heading),
 /// clamped to the first and last.

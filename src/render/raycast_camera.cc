@@ -74,11 +74,11 @@ struct Impostor {
 
 // The per-camera constants of the vectorised column kernel (the scene without the ball).
 struct ColumnScene {
-  int columns = 0;                      // rendered columns (the buffers hold a multiple of 8)
-  const double* column_tan = nullptr;   // tan of each column's direction (+ right), padded
-  const double* prefix = nullptr;       // prefix[k]: weight of rows 0..k-1 (16 entries or more)
-  int prefix_size = 0;                  // rows + 1
-  const double* stripe_grey = nullptr;  // grey of each goal stripe (16 entries or more)
+  int columns = 0;                     // rendered columns (the buffers hold a multiple of 8)
+  const double* column_tan = nullptr;  // tan of each column's direction (+ right), padded
+  const double* prefix = nullptr;      // prefix[k]: weight of rows 0..k-1 (16 entries or more)
+  int prefix_size = 0;                 // rows + 1
+  double even_stripe = 0.0, odd_stripe = 0.0;  // grey of the goal's even and odd stripes
   int n_stripes = 0;
   const double* row_weight = nullptr;                // weight of each row
   double goal_lo = 0.0, goal_hi = 0.0;               // goal's y extent, m
@@ -207,7 +207,7 @@ __attribute__((target("avx512f,avx512dq"))) void PlainColumnsAvx512(
     const V8d wb = Lookup(sc.prefix, sc.prefix_size, TruncInt(kb));
     const V8d wt = Lookup(sc.prefix, sc.prefix_size, TruncInt(kt));
     const V8d wg = Lookup(sc.prefix, sc.prefix_size, TruncInt(kg));
-    const V8d sg = Lookup(sc.stripe_grey, sc.n_stripes, goal);
+    const V8d sg = Select((goal & 1) == 0, Splat(sc.even_stripe), Splat(sc.odd_stripe));
     const V8d base = sc.floor * wb + sc.background * (1.0 - wt);
     const V8d with_goal = sg * (wg - wb) + sc.wall * (wt - wg);
     const V8d without_goal = sc.wall * (wt - wb);
@@ -317,6 +317,8 @@ class RaycastCamera final : public ViewCamera {
     row_scale_ = 0.5 * rows_ / optics_.tan_half_v;
     row_offset_ = 0.5 * (rows_ - 1) - shift.y();
     shift_x_ = shift.x();
+    half_h_ = std::atan(optics_.tan_half_h);
+    half_v_ = std::atan(optics_.tan_half_v);
     column_tan_ = optics_.column_tan;
     row_tan_ = optics_.row_tan;
     if (shift.x() != 0.0 || shift.y() != 0.0) {
@@ -350,8 +352,6 @@ class RaycastCamera final : public ViewCamera {
     std::copy(column_tan_.begin(), column_tan_.end(), padded_tan_.begin());
     padded_prefix_.assign(std::max<std::size_t>(16, prefix_.size()), prefix_.back());
     std::copy(prefix_.begin(), prefix_.end(), padded_prefix_.begin());
-    padded_stripe_grey_.assign(std::max<std::size_t>(16, stripe_grey_.size()), 0.0);
-    std::copy(stripe_grey_.begin(), stripe_grey_.end(), padded_stripe_grey_.begin());
     column_sum_.resize(padded);
     for (std::vector<double>* v :
          {&column_dx_, &column_dy_, &column_stripe_, &column_kb_, &column_kg_, &column_kt_})
@@ -360,7 +360,9 @@ class RaycastCamera final : public ViewCamera {
     scene_.column_tan = padded_tan_.data();
     scene_.prefix = padded_prefix_.data();
     scene_.prefix_size = static_cast<int>(prefix_.size());
-    scene_.stripe_grey = padded_stripe_grey_.data();
+    // the stripes alternate (the constructor), so a stripe's grey is its parity's
+    scene_.even_stripe = stripe_grey_[0];
+    scene_.odd_stripe = n_stripes_ > 1 ? stripe_grey_[1] : stripe_grey_[0];
     scene_.n_stripes = n_stripes_;
     scene_.row_weight = optics_.row_weight.data();
     scene_.goal_lo = goal_lo_;
@@ -459,8 +461,8 @@ class RaycastCamera final : public ViewCamera {
 
   Eye EyeOf(const CameraPlacement& cam) const noexcept {
     Eye e;
-    e.c = std::cos(cam.yaw);
-    e.s = std::sin(cam.yaw);
+    e.c = cam.cos_yaw;
+    e.s = cam.sin_yaw;
     e.x = cam.position.x();
     e.y = cam.position.y();
     e.z = cam.position.z();
@@ -637,7 +639,10 @@ class RaycastCamera final : public ViewCamera {
                         double tan_v) const noexcept {
     Impostor imp;
     BallDisc disc;
-    if (!SeeBallDisc(cam, ball_xy, world_.ball.radius_m, optics_.tan_half_h, tan_v, &disc))
+    const double half_v = tan_v < 0.0                   ? 0.0
+                          : tan_v == optics_.tan_half_v ? half_v_
+                                                        : std::atan(tan_v);
+    if (!SeeBallDiscAngles(cam, ball_xy, world_.ball.radius_m, half_h_, tan_v, half_v, &disc))
       return imp;
     const Vec3& axis = disc.axis;
     const Vec3& e1 = disc.e1;
@@ -782,13 +787,14 @@ class RaycastCamera final : public ViewCamera {
   // per-column buffers
   bool vector_ = false;  // whether PlainColumns runs the vectorised kernel
   bool pairs_ = false;   // whether RenderViews adds the columns with AddColumnPairs
-  std::vector<double> padded_tan_, padded_prefix_, padded_stripe_grey_;
+  std::vector<double> padded_tan_, padded_prefix_;
   std::vector<double> column_dx_, column_dy_, column_stripe_, column_kb_, column_kg_, column_kt_;
-  ColumnScene scene_;            // the kernel's view of the scene (pointers into this camera)
-  ColumnBuffers buffers_;        // the kernel's buffers (pointers into this camera)
-  double shift_x_ = 0.0;         // sample shift along the row, rendered columns
-  double column_stretch_ = 1.0;  // sqrt(1 + tc^2) of the widest column, a little over
-  double grid_inner_ = 0.0;      // radius of the impostor grid's inner vertices (disc radii)
+  ColumnScene scene_;      // the kernel's view of the scene (pointers into this camera)
+  ColumnBuffers buffers_;  // the kernel's buffers (pointers into this camera)
+  double half_h_ = 0.0, half_v_ = 0.0;  // atan(tan_half_h), atan(tan_half_v), rad
+  double shift_x_ = 0.0;                // sample shift along the row, rendered columns
+  double column_stretch_ = 1.0;         // sqrt(1 + tc^2) of the widest column, a little over
+  double grid_inner_ = 0.0;             // radius of the impostor grid's inner vertices (disc radii)
   std::array<double, kBallSide * kBallSide> grid_len_{};  // radius of each grid vertex
 };
 

@@ -51,7 +51,7 @@ std::vector<Variant> Variants() {
   tall.world.pitch.goal_height_m = tall.world.pitch.wall_height_m;
   tall.camera.noise_sd = 0.0;
   out.push_back(tall);
-  Variant narrow{"narrow stripes (18 of them: look-up by gather), low camera", {}, {}, {}};
+  Variant narrow{"narrow stripes (18 of them), low camera", {}, {}, {}};
   narrow.world.pitch.goal_stripe_m = narrow.world.pitch.goal_width_m / 18.0;
   narrow.world.robot.camera_height_m = 0.03;
   out.push_back(narrow);
