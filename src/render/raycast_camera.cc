@@ -89,19 +89,6 @@ struct ColumnScene {
   double floor = 0.0, wall = 0.0, background = 0.0;  // greys
 };
 
-// The kernel's per-column buffers (multiples of 8 long): the sum over rows, and for the ball's
-// pass the horizontal direction, the grey above the floor up to kg (the goal stripe's or the
-// wall's) and the row counts below the floor's edge, the goal's top and the wall's top.
-struct ColumnBuffers {
-  double* sum = nullptr;
-  double* dx = nullptr;
-  double* dy = nullptr;
-  double* stripe = nullptr;
-  double* kb = nullptr;
-  double* kg = nullptr;
-  double* kt = nullptr;
-};
-
 // The ball for the kernel: its impostor, its rows' products (BallSampleAt) and the columns
 // [column_lo, column_hi) whose planes may meet it.
 struct ColumnBall {
@@ -154,7 +141,9 @@ EVOBALL_AVX512_INLINE V8d Lookup(const double* table, int size, V8l index) noexc
 // RaycastCamera::RowsBelow lane by lane: i + (q > i) for q in [0, rows] is ceil(q).
 EVOBALL_AVX512_INLINE V8d RowsBelowV(const ColumnScene& sc, V8d t) noexcept {
   const V8d q = t * sc.row_scale + sc.row_offset;
-  const V8d qc = Select(q > 0.0, Select(q < sc.rows, q, Splat(sc.rows)), Splat(0.0));
+  // vmaxpd(q, 0) is q when q > 0, else 0 (also for NaN); vminpd(x, rows) is x when x < rows
+  const __m512d pos = _mm512_maskz_max_pd(0xff, reinterpret_cast<__m512d>(q), _mm512_setzero_pd());
+  const V8d qc = reinterpret_cast<V8d>(_mm512_maskz_min_pd(0xff, pos, _mm512_set1_pd(sc.rows)));
   return reinterpret_cast<V8d>(_mm512_maskz_roundscale_pd(
       0xff, reinterpret_cast<__m512d>(qc), _MM_FROUND_TO_POS_INF | _MM_FROUND_NO_EXC));
 }
@@ -182,14 +171,76 @@ __attribute__((target("avx512f,avx512dq"))) void AddColumnPairs(const double* we
   }
 }
 
-// PlainColumnsScalar's column sums, eight columns at a time.
-__attribute__((target("avx512f,avx512dq"))) void PlainColumnsAvx512(
-    const ColumnScene& sc, const Eye& eye, const ColumnBall& cb,
-    const ColumnBuffers& out) noexcept {
+// A block of eight columns' sums with the ball's samples added (PlainColumnsScalar's ball loop):
+// c the block's first column, dx dy its directions, kb kg kt its row counts and stripe its grey
+// above the floor up to kg.
+EVOBALL_AVX512_INLINE V8d AddBall(const ColumnScene& sc, const Eye& eye, const ColumnBall& cb,
+                                  int c, V8d dx, V8d dy, V8d kb, V8d kg, V8d kt, V8d stripe,
+                                  V8d sum) noexcept {
+  const Impostor& imp = *cb.imp;
+  const double bx = imp.centre.x() - eye.x, by = imp.centre.y() - eye.y;
+  const V8d cross = bx * dy - by * dx;
+  const V8d along = bx * dx + by * dy;
+  const V8d col = V8d{0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0} + c;
+  const V8l near = (along > 0.0) & (cross * cross <= imp.reach2 * (dx * dx + dy * dy)) &
+                   (col >= cb.column_lo) & (col < cb.column_hi);
+  if (!Any(near)) return sum;
+  constexpr double kSure = (1.0 - 1.0 / 128.0) * (1.0 - 1.0 / 128.0);
+  constexpr double kHalf = 0.5 * kDiscTexels;
+  const V8l texel_max = V8l{} + (kDiscTexels - 1), grid_max = V8l{} + (kBallGrid - 1);
+  const double* g = imp.grey.data();
+  const V8d col_axis = imp.axis.x() * dx + imp.axis.y() * dy;
+  const V8d col_u = (imp.e1.x() * dx + imp.e1.y() * dy) * imp.inv_radius;
+  const V8d col_v = (imp.e2.x() * dx + imp.e2.y() * dy) * imp.inv_radius;
+  for (int r = imp.row_lo; r < imp.row_hi; ++r) {
+    const V8d den = -(col_axis + cb.az_tr[r]);
+    const V8d s = -imp.k / den;
+    const V8d u = imp.u0 + s * (col_u + cb.du_tr[r]);
+    const V8d v = imp.v0 + s * (col_v + cb.dv_tr[r]);
+    const V8l inside = near & (den > 0.0) & (s >= kNear) & (Abs(u) <= 1.0) & (Abs(v) <= 1.0);
+    if (!Any(inside)) continue;
+    const V8d uc = Select(inside, u, Splat(0.0)), vc = Select(inside, v, Splat(0.0));
+    V8l hit = inside;
+    // nearest texel of the alpha disc (BallSampleAt), only near the rim
+    const V8l rim = uc * uc + vc * vc > kSure;
+    if (Any(rim)) {
+      const V8l ti0 = TruncInt(0.5 * (uc + 1.0) * double{kDiscTexels});
+      const V8l tj0 = TruncInt(0.5 * (vc + 1.0) * double{kDiscTexels});
+      const V8d tx = ToDouble(ti0 < texel_max ? ti0 : texel_max) + 0.5 - kHalf;
+      const V8d ty = ToDouble(tj0 < texel_max ? tj0 : texel_max) + 0.5 - kHalf;
+      hit &= ~(rim & (tx * tx + ty * ty > kHalf * kHalf));
+    }
+    // shading (BallSampleAt)
+    const V8d gu = (uc + 1.0) * (0.5 * kBallGrid), gv = (vc + 1.0) * (0.5 * kBallGrid);
+    const V8l gi0 = TruncInt(gu), gj0 = TruncInt(gv);
+    const V8l gi = gi0 < grid_max ? gi0 : grid_max;
+    const V8l gj = gj0 < grid_max ? gj0 : grid_max;
+    const V8d fu = gu - ToDouble(gi), fv = gv - ToDouble(gj);
+    const V8l cell = gj * kBallSide + gi;
+    const V8d c00 = Lookup(g, 16, cell), c11 = Lookup(g, 16, cell + (kBallSide + 1));
+    const V8d side = Select(fu >= fv, Lookup(g, 16, cell + 1), Lookup(g, 16, cell + kBallSide));
+    const V8d lo = Select(fv < fu, fv, fu);
+    const V8d grey = c00 + Abs(fu - fv) * (side - c00) + lo * (c11 - c00);
+    // the scene's grey at this row (SceneGrey)
+    const double rd = r;
+    const V8d wall = Select(rd < kg, stripe, Splat(sc.wall));
+    const V8d scene =
+        Select(rd < kb, Splat(sc.floor), Select(rd >= kt, Splat(sc.background), wall));
+    sum += Select(hit, sc.row_weight[r] * (grey - scene), Splat(0.0));
+  }
+  return sum;
+}
+
+// PlainColumnsScalar's column sums, eight columns at a time, into sum.
+__attribute__((target("avx512f,avx512dq"))) void PlainColumnsAvx512(const ColumnScene& sc,
+                                                                    const Eye& eye,
+                                                                    const ColumnBall& cb,
+                                                                    double* sum) noexcept {
   const double ch = eye.z;
   const double floor_t = -ch, top_t = sc.wall_h - ch, goal_t = sc.goal_h - ch;
   const bool goal_lower = sc.goal_h < sc.wall_h;
   const V8l last_stripe = V8l{} + (sc.n_stripes - 1);
+  const bool ball = cb.imp != nullptr && cb.column_hi > cb.column_lo;
   for (int c = 0; c < sc.columns; c += 8) {
     const V8d tc = Load(sc.column_tan + c);
     const V8d dx = eye.c + tc * eye.s, dy = eye.s - tc * eye.c;
@@ -211,73 +262,10 @@ __attribute__((target("avx512f,avx512dq"))) void PlainColumnsAvx512(
     const V8d base = sc.floor * wb + sc.background * (1.0 - wt);
     const V8d with_goal = sg * (wg - wb) + sc.wall * (wt - wg);
     const V8d without_goal = sc.wall * (wt - wb);
-    Store(out.sum + c, base + Select(at_goal, with_goal, without_goal));
-    Store(out.dx + c, dx);
-    Store(out.dy + c, dy);
-    Store(out.stripe + c, Select(at_goal, sg, Splat(sc.wall)));
-    Store(out.kb + c, kb);
-    Store(out.kg + c, kg);
-    Store(out.kt + c, kt);
-  }
-  if (cb.imp == nullptr || cb.column_hi <= cb.column_lo) return;
-  const Impostor& imp = *cb.imp;
-  const double bx = imp.centre.x() - eye.x, by = imp.centre.y() - eye.y;
-  const V8d lane = V8d{0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0};
-  constexpr double kSure = (1.0 - 1.0 / 128.0) * (1.0 - 1.0 / 128.0);
-  constexpr double kHalf = 0.5 * kDiscTexels;
-  const V8l texel_max = V8l{} + (kDiscTexels - 1), grid_max = V8l{} + (kBallGrid - 1);
-  const double* g = imp.grey.data();
-  for (int c = cb.column_lo & ~7; c < cb.column_hi; c += 8) {
-    const V8d dx = Load(out.dx + c), dy = Load(out.dy + c);
-    const V8d cross = bx * dy - by * dx;
-    const V8d along = bx * dx + by * dy;
-    const V8d col = lane + c;
-    const V8l near = (along > 0.0) & (cross * cross <= imp.reach2 * (dx * dx + dy * dy)) &
-                     (col >= cb.column_lo) & (col < cb.column_hi);
-    if (!Any(near)) continue;
-    const V8d col_axis = imp.axis.x() * dx + imp.axis.y() * dy;
-    const V8d col_u = (imp.e1.x() * dx + imp.e1.y() * dy) * imp.inv_radius;
-    const V8d col_v = (imp.e2.x() * dx + imp.e2.y() * dy) * imp.inv_radius;
-    const V8d kb = Load(out.kb + c), kg = Load(out.kg + c), kt = Load(out.kt + c);
-    const V8d stripe = Load(out.stripe + c);
-    V8d sum = Load(out.sum + c);
-    for (int r = imp.row_lo; r < imp.row_hi; ++r) {
-      const V8d den = -(col_axis + cb.az_tr[r]);
-      const V8d s = -imp.k / den;
-      const V8d u = imp.u0 + s * (col_u + cb.du_tr[r]);
-      const V8d v = imp.v0 + s * (col_v + cb.dv_tr[r]);
-      const V8l inside = near & (den > 0.0) & (s >= kNear) & (Abs(u) <= 1.0) & (Abs(v) <= 1.0);
-      if (!Any(inside)) continue;
-      const V8d uc = Select(inside, u, Splat(0.0)), vc = Select(inside, v, Splat(0.0));
-      V8l hit = inside;
-      // nearest texel of the alpha disc (BallSampleAt), only near the rim
-      const V8l rim = uc * uc + vc * vc > kSure;
-      if (Any(rim)) {
-        const V8l ti0 = TruncInt(0.5 * (uc + 1.0) * double{kDiscTexels});
-        const V8l tj0 = TruncInt(0.5 * (vc + 1.0) * double{kDiscTexels});
-        const V8d tx = ToDouble(ti0 < texel_max ? ti0 : texel_max) + 0.5 - kHalf;
-        const V8d ty = ToDouble(tj0 < texel_max ? tj0 : texel_max) + 0.5 - kHalf;
-        hit &= ~(rim & (tx * tx + ty * ty > kHalf * kHalf));
-      }
-      // shading (BallSampleAt)
-      const V8d gu = (uc + 1.0) * (0.5 * kBallGrid), gv = (vc + 1.0) * (0.5 * kBallGrid);
-      const V8l gi0 = TruncInt(gu), gj0 = TruncInt(gv);
-      const V8l gi = gi0 < grid_max ? gi0 : grid_max;
-      const V8l gj = gj0 < grid_max ? gj0 : grid_max;
-      const V8d fu = gu - ToDouble(gi), fv = gv - ToDouble(gj);
-      const V8l cell = gj * kBallSide + gi;
-      const V8d c00 = Lookup(g, 16, cell), c11 = Lookup(g, 16, cell + (kBallSide + 1));
-      const V8d side = Select(fu >= fv, Lookup(g, 16, cell + 1), Lookup(g, 16, cell + kBallSide));
-      const V8d lo = Select(fv < fu, fv, fu);
-      const V8d grey = c00 + Abs(fu - fv) * (side - c00) + lo * (c11 - c00);
-      // the scene's grey at this row (SceneGrey)
-      const double rd = r;
-      const V8d wall = Select(rd < kg, stripe, Splat(sc.wall));
-      const V8d scene =
-          Select(rd < kb, Splat(sc.floor), Select(rd >= kt, Splat(sc.background), wall));
-      sum += Select(hit, sc.row_weight[r] * (grey - scene), Splat(0.0));
-    }
-    Store(out.sum + c, sum);
+    V8d s = base + Select(at_goal, with_goal, without_goal);
+    if (ball && c + 8 > cb.column_lo && c < cb.column_hi)
+      s = AddBall(sc, eye, cb, c, dx, dy, kb, kg, kt, Select(at_goal, sg, Splat(sc.wall)), s);
+    Store(sum + c, s);
   }
 }
 #endif
@@ -353,9 +341,6 @@ class RaycastCamera final : public ViewCamera {
     padded_prefix_.assign(std::max<std::size_t>(16, prefix_.size()), prefix_.back());
     std::copy(prefix_.begin(), prefix_.end(), padded_prefix_.begin());
     column_sum_.resize(padded);
-    for (std::vector<double>* v :
-         {&column_dx_, &column_dy_, &column_stripe_, &column_kb_, &column_kg_, &column_kt_})
-      v->resize(padded);
     scene_.columns = columns_;
     scene_.column_tan = padded_tan_.data();
     scene_.prefix = padded_prefix_.data();
@@ -378,8 +363,6 @@ class RaycastCamera final : public ViewCamera {
     scene_.background = background_;
     pairs_ = camera_.oversample == 2 && optics_.pixels % 8 == 0;
     for (int c = 0; c < columns_ && pairs_; ++c) pairs_ = optics_.column_pixel[c] == c / 2;
-    buffers_ = {column_sum_.data(), column_dx_.data(), column_dy_.data(), column_stripe_.data(),
-                column_kb_.data(),  column_kg_.data(), column_kt_.data()};
   }
 
   void Coverage(const Pose2& robot, const Vec2* ball, SceneObject object, double half_height_deg,
@@ -519,7 +502,7 @@ class RaycastCamera final : public ViewCamera {
         ball = {&imp, row_az_.data(), row_du_.data(), row_dv_.data(), 0, columns_};
         ColumnsNearBall(eye, imp, &ball);
       }
-      PlainColumnsAvx512(scene_, eye, ball, buffers_);
+      PlainColumnsAvx512(scene_, eye, ball, column_sum_.data());
       return;
     }
 #endif
@@ -783,14 +766,12 @@ class RaycastCamera final : public ViewCamera {
   std::vector<double> column_sum_;
   std::array<double, kMaxRows> row_az_{}, row_du_{},
       row_dv_{};  // a view's row products (BallSampleAt)
-  // the vectorised kernel's copies (padded to multiples of 8 and tables to 16 entries) and
-  // per-column buffers
+  // the vectorised kernel's copies (column directions padded to a multiple of 8, row weight
+  // prefixes to 16 entries) and scene
   bool vector_ = false;  // whether PlainColumns runs the vectorised kernel
   bool pairs_ = false;   // whether RenderViews adds the columns with AddColumnPairs
   std::vector<double> padded_tan_, padded_prefix_;
-  std::vector<double> column_dx_, column_dy_, column_stripe_, column_kb_, column_kg_, column_kt_;
-  ColumnScene scene_;      // the kernel's view of the scene (pointers into this camera)
-  ColumnBuffers buffers_;  // the kernel's buffers (pointers into this camera)
+  ColumnScene scene_;  // the kernel's view of the scene (pointers into this camera)
   double half_h_ = 0.0, half_v_ = 0.0;  // atan(tan_half_h), atan(tan_half_v), rad
   double shift_x_ = 0.0;                // sample shift along the row, rendered columns
   double column_stretch_ = 1.0;         // sqrt(1 + tc^2) of the widest column, a little over
