@@ -20,6 +20,7 @@ constexpr double RadToDeg(double rad) { return rad * 180.0 / kPi; }
 
 /// Wraps an angle to (-pi, pi], radians.
 inline double WrapAngle(double a) {
+  if (a > -kPi && a < kPi) return a;  // what remainder gives there, without the libm call
   a = std::remainder(a, 2.0 * kPi);
   return a <= -kPi ? a + 2.0 * kPi : a;
 }

@@ -397,10 +397,6 @@ void ApplyResponse(const CameraParams& camera, const Lighting& lighting,
   for (int i = 0; i < n; ++i) out->pixels[i] = grey[i * k + k / 2];
 }
 
-double OverheadLight(const SceneAppearance& appearance, double nz) noexcept {
-  return 0.5 * (1.0 + nz) + appearance.downward_light * 0.5 * (1.0 - nz);
-}
-
 double Grey(const CameraParams& camera, const Rgb& rgb) noexcept {
   return camera.grey_weights[0] * rgb.r + camera.grey_weights[1] * rgb.g +
          camera.grey_weights[2] * rgb.b;

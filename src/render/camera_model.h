@@ -135,7 +135,9 @@ void ApplyResponse(const CameraParams& camera, const Lighting& lighting,
 
 /// Irradiance factor of a surface with unit normal z-component nz under the diffuse overhead
 /// light: 1 facing up, downward_light facing down, linear in nz between.
-double OverheadLight(const SceneAppearance& appearance, double nz) noexcept;
+inline double OverheadLight(const SceneAppearance& appearance, double nz) noexcept {
+  return 0.5 * (1.0 + nz) + appearance.downward_light * 0.5 * (1.0 - nz);
+}
 
 /// Grey reflectance of an RGB albedo under the camera's grey weights.
 double Grey(const CameraParams& camera, const Rgb& rgb) noexcept;

@@ -321,10 +321,18 @@ class RaycastCamera final : public ViewCamera {
     for (double tc : column_tan_) widest = std::max(widest, std::abs(tc));
     column_stretch_ = std::sqrt(1.0 + widest * widest) * (1.0 + 1e-9);
     grid_inner_ = std::hypot(1.0 / kBallGrid, 1.0 / kBallGrid);
-    for (int gj = 0; gj < kBallSide; ++gj)
-      for (int gi = 0; gi < kBallSide; ++gi)
-        grid_len_[gj * kBallSide + gi] =
-            std::hypot(-1.0 + 2.0 * gi / kBallGrid, -1.0 + 2.0 * gj / kBallGrid);
+    for (int gj = 0; gj < kBallSide; ++gj) {
+      for (int gi = 0; gi < kBallSide; ++gi) {
+        const int k = gj * kBallSide + gi;
+        grid_u_[k] = -1.0 + 2.0 * gi / kBallGrid;
+        grid_v_[k] = -1.0 + 2.0 * gj / kBallGrid;
+        grid_len_[k] = std::hypot(grid_u_[k], grid_v_[k]);
+        int d = 0;
+        while (d < n_grid_radii_ && grid_radii_[d] != grid_len_[k]) ++d;
+        if (d == n_grid_radii_) grid_radii_[n_grid_radii_++] = grid_len_[k];
+        grid_radius_index_[k] = d;
+      }
+    }
   }
 
   // Whether the camera runs the vectorised kernel for isa (kAuto: when this machine can).
@@ -637,14 +645,17 @@ class RaycastCamera final : public ViewCamera {
     static_assert(kBallGrid == 3);
     const double cos_in = std::cos(grid_inner_ * cap), sin_in = std::sin(grid_inner_ * cap);
     const double cos_rim = std::cos(cap), sin_rim = std::sin(cap);
+    // sa / len once per distinct vertex radius (the same quotients as per vertex)
+    std::array<double, kBallSide * kBallSide> ratio{};
+    for (int d = 0; d < n_grid_radii_; ++d)
+      ratio[d] = (grid_radii_[d] >= 1.0 ? sin_rim : sin_in) / grid_radii_[d];
     for (int gj = 0; gj < kBallSide; ++gj) {
       for (int gi = 0; gi < kBallSide; ++gi) {
-        const double u = -1.0 + 2.0 * gi / kBallGrid, v = -1.0 + 2.0 * gj / kBallGrid;
-        const double len = grid_len_[gj * kBallSide + gi];
-        const bool rim = len >= 1.0;
-        const double ca = rim ? cos_rim : cos_in, sa = rim ? sin_rim : sin_in;
-        const double nz = ca * axis.z() + sa / len * (u * e1.z() + v * e2.z());
-        imp.grey[gj * kBallSide + gi] = AsFloat(ball_grey_ * OverheadLight(appearance_, nz));
+        const int k = gj * kBallSide + gi;
+        const double ca = grid_len_[k] >= 1.0 ? cos_rim : cos_in;
+        const double nz = ca * axis.z() + ratio[grid_radius_index_[k]] *
+                                              (grid_u_[k] * e1.z() + grid_v_[k] * e2.z());
+        imp.grey[k] = AsFloat(ball_grey_ * OverheadLight(appearance_, nz));
       }
     }
     imp.visible = true;
@@ -776,7 +787,11 @@ class RaycastCamera final : public ViewCamera {
   double shift_x_ = 0.0;                // sample shift along the row, rendered columns
   double column_stretch_ = 1.0;         // sqrt(1 + tc^2) of the widest column, a little over
   double grid_inner_ = 0.0;             // radius of the impostor grid's inner vertices (disc radii)
-  std::array<double, kBallSide * kBallSide> grid_len_{};  // radius of each grid vertex
+  std::array<double, kBallSide * kBallSide> grid_len_{};           // radius of each grid vertex
+  std::array<double, kBallSide * kBallSide> grid_u_{}, grid_v_{};  // each vertex's (u, v)
+  std::array<double, kBallSide * kBallSide> grid_radii_{};         // the distinct vertex radii
+  int n_grid_radii_ = 0;
+  std::array<int, kBallSide * kBallSide> grid_radius_index_{};  // each vertex's in grid_radii_
 };
 
 }  // namespace
