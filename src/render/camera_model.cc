@@ -189,29 +189,51 @@ CameraPlacement PlaceCamera(const world::RobotParams& robot, const Pose2& pose) 
 
 bool SeeBallDisc(const CameraPlacement& cam, const Vec2& ball_xy, double radius_m,
                  double tan_half_h, double tan_v, BallDisc* disc) noexcept {
-  return SeeBallDiscAngles(cam, ball_xy, radius_m, std::atan(tan_half_h), tan_v,
+  return SeeBallDiscAngles(cam, ball_xy, radius_m, tan_half_h, std::atan(tan_half_h), tan_v,
                            tan_v >= 0.0 ? std::atan(tan_v) : 0.0, disc);
 }
 
+namespace {
+
+// Whether atan(off / along) <= atan(ta) + atan(tb) for off >= 0 and ta, tb >= 0 (false when
+// along <= 0 or the sum reaches 90 degrees): the tangent of a sum, without atan.
+bool WithinAngleSum(double off, double along, double ta, double tb) noexcept {
+  const double den = 1.0 - ta * tb;
+  return along > 0.0 && den > 0.0 && off * den <= along * (ta + tb);
+}
+
+}  // namespace
+
 bool SeeBallDiscAngles(const CameraPlacement& cam, const Vec2& ball_xy, double radius_m,
-                       double half_h_rad, double tan_v, double half_v_rad,
+                       double tan_half_h, double half_h_rad, double tan_v, double half_v_rad,
                        BallDisc* disc) noexcept {
   const double r = radius_m;
   const Vec3 centre(ball_xy.x(), ball_xy.y(), r);
   const Vec3 to_cam = cam.position - centre;
   const double d = to_cam.norm();
   if (d <= r * 1.001) return false;
-  const double radius_angle = std::asin(r / d);
   const Vec3 forward(cam.cos_yaw, cam.sin_yaw, 0.0);
   const Vec3 rel = centre - cam.position;
   const double ahead = rel.dot(forward);
   const double side = rel.dot(Vec3(-forward.y(), forward.x(), 0.0));
-  const double azimuth = std::atan2(side, ahead);
-  if (std::abs(azimuth) - radius_angle > half_h_rad + DegToRad(2.0)) return false;
-  if (tan_v >= 0.0) {
-    const double elevation = std::atan2(rel.z(), std::hypot(rel.x(), rel.y()));
-    if (elevation + radius_angle < -half_v_rad - DegToRad(0.5)) return false;
-    if (elevation - radius_angle > half_v_rad + DegToRad(0.5)) return false;
+  // A ball whose centre is within the half-field plus its angular radius passes the culling
+  // tests below by their margins (2 and 0.5 degrees, far beyond this arithmetic's rounding), so
+  // the tests are only evaluated when this quick check cannot decide: the same result.
+  const double sin_r = r / d;
+  const double tan_r = sin_r / std::sqrt(1.0 - sin_r * sin_r);
+  const bool surely_h = WithinAngleSum(std::abs(side), ahead, tan_half_h, tan_r);
+  const bool surely_v =
+      tan_v < 0.0 || WithinAngleSum(std::abs(rel.z()),
+                                    std::sqrt(rel.x() * rel.x() + rel.y() * rel.y()), tan_v, tan_r);
+  if (!surely_h || !surely_v) {
+    const double radius_angle = std::asin(r / d);
+    const double azimuth = std::atan2(side, ahead);
+    if (std::abs(azimuth) - radius_angle > half_h_rad + DegToRad(2.0)) return false;
+    if (tan_v >= 0.0) {
+      const double elevation = std::atan2(rel.z(), std::hypot(rel.x(), rel.y()));
+      if (elevation + radius_angle < -half_v_rad - DegToRad(0.5)) return false;
+      if (elevation - radius_angle > half_v_rad + DegToRad(0.5)) return false;
+    }
   }
   disc->centre = centre;
   disc->axis = to_cam / d;

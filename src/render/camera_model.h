@@ -61,10 +61,11 @@ struct BallDisc {
 /// (tan_v >= 0 only) beyond the vertical band atan(tan_v) + 0.5 deg.
 bool SeeBallDisc(const CameraPlacement& cam, const Vec2& ball_xy, double radius_m,
                  double tan_half_h, double tan_v, BallDisc* disc) noexcept;
-/// SeeBallDisc with the half-fields as angles, rad: half_h_rad = atan(tan_half_h) and
+/// SeeBallDisc with the half-fields' angles given too, rad: half_h_rad = atan(tan_half_h) and
 /// half_v_rad = atan(tan_v) (unused when tan_v < 0); the same result, two atan calls fewer.
 bool SeeBallDiscAngles(const CameraPlacement& cam, const Vec2& ball_xy, double radius_m,
-                       double half_h_rad, double tan_v, double half_v_rad, BallDisc* disc) noexcept;
+                       double tan_half_h, double half_h_rad, double tan_v, double half_v_rad,
+                       BallDisc* disc) noexcept;
 
 /// Robot pose at time t_s, linear between substeps (shortest way round for the heading),
 /// clamped to the first and last.

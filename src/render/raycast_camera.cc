@@ -633,7 +633,8 @@ class RaycastCamera final : public ViewCamera {
     const double half_v = tan_v < 0.0                   ? 0.0
                           : tan_v == optics_.tan_half_v ? half_v_
                                                         : std::atan(tan_v);
-    if (!SeeBallDiscAngles(cam, ball_xy, world_.ball.radius_m, half_h_, tan_v, half_v, &disc))
+    if (!SeeBallDiscAngles(cam, ball_xy, world_.ball.radius_m, optics_.tan_half_h, half_h_, tan_v,
+                           half_v, &disc))
       return imp;
     const Vec3& axis = disc.axis;
     const Vec3& e1 = disc.e1;
