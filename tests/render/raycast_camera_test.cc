@@ -80,7 +80,6 @@ TEST(RaycastCamera, VectorAndScalarColumnLoopsGiveTheSameBits) {
     GTEST_SKIP() << "this machine has no AVX-512F and DQ: the scalar loop is the only one";
   constexpr int kFrames = 3000;
   for (const Variant& v : Variants()) {
-    ValidateCamera(v.camera, v.world.robot);
     auto scalar =
         MakeRaycastCamera(v.camera, v.world, SceneAppearance{}, v.shift, RaycastIsa::kBaseline);
     auto vector =
