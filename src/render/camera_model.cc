@@ -115,30 +115,60 @@ Optics MakeOptics(const CameraParams& camera, const world::RobotParams& robot) {
 }
 
 CameraPlacement PlaceCamera(const world::RobotParams& robot, const Pose2& pose) noexcept {
-  const Vec2 p = pose.ToWorld({robot.camera_forward_m, 0.0});
-  return {Vec3(p.x(), p.y(), robot.camera_height_m), pose.theta};
+  // Pose2::ToWorld({camera_forward_m, 0}), with its cosine and sine kept
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  const double f = robot.camera_forward_m;
+  const Vec2 p(pose.x + c * f - s * 0.0, pose.y + s * f + c * 0.0);
+  return {Vec3(p.x(), p.y(), robot.camera_height_m), pose.theta, c, s};
 }
 
 bool SeeBallDisc(const CameraPlacement& cam, const Vec2& ball_xy, double radius_m,
                  double tan_half_h, double tan_v, BallDisc* disc) noexcept {
+  return SeeBallDiscAngles(cam, ball_xy, radius_m, tan_half_h, std::atan(tan_half_h), tan_v,
+                           tan_v >= 0.0 ? std::atan(tan_v) : 0.0, disc);
+}
+
+namespace {
+
+// Whether atan(off / along) <= atan(ta) + atan(tb) for off >= 0 and ta, tb >= 0 (false when
+// along <= 0 or the sum reaches 90 degrees): the tangent of a sum, without atan.
+bool WithinAngleSum(double off, double along, double ta, double tb) noexcept {
+  const double den = 1.0 - ta * tb;
+  return along > 0.0 && den > 0.0 && off * den <= along * (ta + tb);
+}
+
+}  // namespace
+
+bool SeeBallDiscAngles(const CameraPlacement& cam, const Vec2& ball_xy, double radius_m,
+                       double tan_half_h, double half_h_rad, double tan_v, double half_v_rad,
+                       BallDisc* disc) noexcept {
   const double r = radius_m;
   const Vec3 centre(ball_xy.x(), ball_xy.y(), r);
   const Vec3 to_cam = cam.position - centre;
   const double d = to_cam.norm();
   if (d <= r * 1.001) return false;
-  const double radius_angle = std::asin(r / d);
-  const Vec3 forward(std::cos(cam.yaw), std::sin(cam.yaw), 0.0);
+  const Vec3 forward(cam.cos_yaw, cam.sin_yaw, 0.0);
   const Vec3 rel = centre - cam.position;
   const double ahead = rel.dot(forward);
   const double side = rel.dot(Vec3(-forward.y(), forward.x(), 0.0));
-  const double azimuth = std::atan2(side, ahead);
-  const double half_h = std::atan(tan_half_h);
-  if (std::abs(azimuth) - radius_angle > half_h + DegToRad(2.0)) return false;
-  if (tan_v >= 0.0) {
-    const double elevation = std::atan2(rel.z(), std::hypot(rel.x(), rel.y()));
-    const double half_v = std::atan(tan_v);
-    if (elevation + radius_angle < -half_v - DegToRad(0.5)) return false;
-    if (elevation - radius_angle > half_v + DegToRad(0.5)) return false;
+  // A ball whose centre is within the half-field plus its angular radius passes the culling
+  // tests below by their margins (2 and 0.5 degrees, far beyond this arithmetic's rounding), so
+  // the tests are only evaluated when this quick check cannot decide: the same result.
+  const double sin_r = r / d;
+  const double tan_r = sin_r / std::sqrt(1.0 - sin_r * sin_r);
+  const bool surely_h = WithinAngleSum(std::abs(side), ahead, tan_half_h, tan_r);
+  const bool surely_v =
+      tan_v < 0.0 || WithinAngleSum(std::abs(rel.z()),
+                                    std::sqrt(rel.x() * rel.x() + rel.y() * rel.y()), tan_v, tan_r);
+  if (!surely_h || !surely_v) {
+    const double radius_angle = std::asin(r / d);
+    const double azimuth = std::atan2(side, ahead);
+    if (std::abs(azimuth) - radius_angle > half_h_rad + DegToRad(2.0)) return false;
+    if (tan_v >= 0.0) {
+      const double elevation = std::atan2(rel.z(), std::hypot(rel.x(), rel.y()));
+      if (elevation + radius_angle < -half_v_rad - DegToRad(0.5)) return false;
+      if (elevation - radius_angle > half_v_rad + DegToRad(0.5)) return false;
+    }
   }
   disc->centre = centre;
   disc->axis = to_cam / d;
@@ -322,10 +352,6 @@ void ApplyResponse(const CameraParams& camera, const Lighting& lighting,
   out->pixels.resize(static_cast<std::size_t>(n));
   const int k = full / n;
   for (int i = 0; i < n; ++i) out->pixels[i] = grey[i * k + k / 2];
-}
-
-double OverheadLight(const SceneAppearance& appearance, double nz) noexcept {
-  return 0.5 * (1.0 + nz) + appearance.downward_light * 0.5 * (1.0 - nz);
 }
 
 double Grey(const CameraParams& camera, const Rgb& rgb) noexcept {
