@@ -350,8 +350,7 @@ void ApplyResponse(const CameraParams& camera, const Lighting& lighting,
   }
   const int n = camera.output_pixels;
   out->pixels.resize(static_cast<std::size_t>(n));
-  const int k = full / n;
-  for (int i = 0; i < n; ++i) out->pixels[i] = grey[i * k + k / 2];
+  for (int i = 0; i < n; ++i) out->pixels[i] = grey[SubsampledSource(i, full, n)];
 }
 
 double Grey(const CameraParams& camera, const Rgb& rgb) noexcept {
