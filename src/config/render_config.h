@@ -98,7 +98,8 @@ void Serialize(Archive* a, CameraNoise* s) {
 template <class Archive>
 void Serialize(Archive* a, CameraBlur* s) {
   a->Field("enabled", &s->camera->motion_blur);
-  a->Field("max_subframes", &s->camera->max_subframes, Check::InRange(1, 64));
+  a->Field("max_subframes", &s->camera->max_subframes,
+           Check::InRange(1, render::kMaxCameraSubframes));
   a->Field("max_subframe_motion_px", &s->camera->max_subframe_motion_px,
            Check::Positive().With("(pixels)"));
   a->Field("parallax_distance_m", &s->camera->parallax_distance_m, Check::Positive().With("(m)"));
@@ -118,8 +119,8 @@ void Serialize(Archive* a, CameraSection* s) {
   a->Field("vertical_spread_deg", &s->robot->camera_vertical_spread_deg,
            Check::LeftOpen(0.0, 30.0).With("(degrees)"));
   a->Field("output_pixels", &s->camera->output_pixels);
-  a->Field("oversample", &s->camera->oversample, Check::InRange(1, 16));
-  a->Field("rows", &s->camera->rows, Check::InRange(1, 64));
+  a->Field("oversample", &s->camera->oversample, Check::InRange(1, render::kMaxCameraOversample));
+  a->Field("rows", &s->camera->rows, Check::InRange(1, render::kMaxCameraRows));
   a->Field("fill_factor", &s->camera->fill_factor, Check::LeftOpen(0.0, 1.0));
   a->Field("grey_weights", &s->camera->grey_weights, Check::NonNegative());
   a->Field("gain", &s->camera->gain, Check::Positive());

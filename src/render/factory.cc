@@ -57,8 +57,9 @@ std::unique_ptr<LineCamera> MakeLineCamera(const CameraParams& camera,
                     (camera.output_pixels == full || camera.output_pixels * 2 == full ||
                      camera.output_pixels * 4 == full),
                 "camera pixels unchecked (config::ValidateCamera)");
-  EVOBALL_CHECK(camera.oversample >= 1 && camera.oversample <= 16 && camera.rows >= 1 &&
-                    camera.rows <= 64 && camera.max_subframes >= 1 && camera.max_subframes <= 64,
+  EVOBALL_CHECK(camera.oversample >= 1 && camera.oversample <= kMaxCameraOversample &&
+                    camera.rows >= 1 && camera.rows <= kMaxCameraRows &&
+                    camera.max_subframes >= 1 && camera.max_subframes <= kMaxCameraSubframes,
                 "camera sampling unchecked (config::ValidateCamera)");
   EVOBALL_CHECK(world.robot.camera_fov_deg > 0.0 && world.robot.camera_fov_deg < 180.0,
                 "camera field of view unchecked (config::ValidateCamera)");

@@ -82,6 +82,12 @@ enum class CameraModel : std::uint8_t {
 
 /// The most pixels a line camera has (world::RobotParams::camera_pixels).
 inline constexpr int kMaxCameraPixels = 1024;
+/// The most sample rows a line camera has (CameraParams::rows).
+inline constexpr int kMaxCameraRows = 64;
+/// The most samples per pixel along the line (CameraParams::oversample).
+inline constexpr int kMaxCameraOversample = 16;
+/// The most sub-frames of one blurred frame (CameraParams::max_subframes).
+inline constexpr int kMaxCameraSubframes = 64;
 
 /// Sensor-side parameters (the optics' geometry is in world::RobotParams: camera_height_m,
 /// camera_forward_m, camera_fov_deg, camera_pixels, camera_vertical_spread_deg).

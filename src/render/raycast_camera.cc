@@ -35,7 +35,6 @@ constexpr int kBallGrid = 3;     // shading grid of the impostor (cells per side
 constexpr int kBallSide = kBallGrid + 1;
 constexpr int kDiscTexels = 512;  // alpha texture of the impostor
 constexpr int kCoverageRows = 64;
-constexpr int kMaxRows = 64;  // rows a camera may have (config::ValidateCamera)
 
 // A colour as the GL pipeline stores it (single precision).
 double AsFloat(double v) { return static_cast<double>(static_cast<float>(v)); }
@@ -298,7 +297,7 @@ class RaycastCamera final : public ViewCamera {
     ball_grey_ = Grey(camera_, appearance_.ball);
     background_ = AsFloat(Grey(camera_, appearance_.background));
     rows_ = optics_.rows;
-    EVOBALL_CHECK(rows_ >= 1 && rows_ <= kMaxRows, "ray caster: rows must be in [1, 64]");
+    EVOBALL_CHECK(rows_ >= 1 && rows_ <= kMaxCameraRows, "ray caster: rows must be in [1, 64]");
     columns_ = optics_.columns;
     prefix_.assign(static_cast<std::size_t>(rows_) + 1, 0.0);
     for (int r = 0; r < rows_; ++r) prefix_[r + 1] = prefix_[r] + optics_.row_weight[r];
@@ -776,7 +775,7 @@ class RaycastCamera final : public ViewCamera {
   double row_scale_ = 0.0, row_offset_ = 0.0;
   std::vector<double> column_tan_, row_tan_;  // sample directions (optics_, shifted)
   std::vector<double> column_sum_;
-  std::array<double, kMaxRows> row_az_{}, row_du_{},
+  std::array<double, kMaxCameraRows> row_az_{}, row_du_{},
       row_dv_{};  // a view's row products (BallSampleAt)
   // the vectorised kernel's copies (column directions padded to a multiple of 8, row weight
   // prefixes to 16 entries) and scene
