@@ -501,11 +501,7 @@ class RaycastCamera final : public ViewCamera {
       const Eye eye = EyeOf(cam);
       ColumnBall ball;
       if (imp.visible) {
-        for (int r = 0; r < rows_; ++r) {
-          row_az_[r] = imp.axis.z() * row_tan_[r];
-          row_du_[r] = imp.du * row_tan_[r];
-          row_dv_[r] = imp.dv * row_tan_[r];
-        }
+        RowProducts(imp);
         ball = {&imp, row_az_.data(), row_du_.data(), row_dv_.data(), 0, columns_};
         ColumnsNearBall(eye, imp, &ball);
       }
@@ -516,21 +512,25 @@ class RaycastCamera final : public ViewCamera {
     PlainColumnsScalar(cam, imp);
   }
 
+  // row_az_, row_du_, row_dv_: the impostor's products axis.z tr, du tr and dv tr of every row
+  // (BallSampleAt), the same for every column of the view.
+  void RowProducts(const Impostor& imp) noexcept {
+    for (int r = 0; r < rows_; ++r) {
+      row_az_[r] = imp.axis.z() * row_tan_[r];
+      row_du_[r] = imp.du * row_tan_[r];
+      row_dv_[r] = imp.dv * row_tan_[r];
+    }
+  }
+
   // column_sum_ for one view without shaded patches, one column at a time.
   void PlainColumnsScalar(const CameraPlacement& cam, const Impostor& imp) noexcept {
     const Eye eye = EyeOf(cam);
     const double cx = eye.x, cy = eye.y, ch = eye.z;
     const double* w = prefix_.data();
-    double* az_tr = row_az_.data();
-    double* du_tr = row_du_.data();
-    double* dv_tr = row_dv_.data();
-    if (imp.visible) {
-      for (int r = 0; r < rows_; ++r) {
-        az_tr[r] = imp.axis.z() * row_tan_[r];
-        du_tr[r] = imp.du * row_tan_[r];
-        dv_tr[r] = imp.dv * row_tan_[r];
-      }
-    }
+    const double* az_tr = row_az_.data();
+    const double* du_tr = row_du_.data();
+    const double* dv_tr = row_dv_.data();
+    if (imp.visible) RowProducts(imp);
     for (int col = 0; col < columns_; ++col) {
       const double tc = column_tan_[col];
       const double dx = eye.c + tc * eye.s, dy = eye.s - tc * eye.c;
