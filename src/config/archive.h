@@ -226,8 +226,9 @@ class ReadArchive {
   }
 
   /// Reads a mapping keyed by names the user chooses, in file order: each entry a section (T
-  /// with a Serialize, unknown keys rejected) or a scalar. A repeated name is "duplicate key";
-  /// check (when given) refuses a name at its line. Absent keeps *value.
+  /// with a Serialize, unknown keys rejected) or a scalar. A repeated name never gets here (the
+  /// reader refuses a duplicate key when it loads the text); check (when given) refuses a name at
+  /// its line. Absent keeps *value.
   template <class T>
   void Named(std::string_view key, NamedList<T>* value, const NameCheck& check = {}) {
     const bool given = r_->Has(key);
@@ -235,8 +236,6 @@ class ReadArchive {
     if (!given) return;
     value->clear();
     for (const std::string& name : map.Keys()) {
-      for (const auto& entry : *value)
-        if (entry.first == name) map.Fail(name, "duplicate key");
       if (check) {
         const std::string problem = check(name);
         if (!problem.empty()) map.Fail(name, problem);
