@@ -12,6 +12,7 @@
 
 #include "config/config_reader.h"
 #include "core/error.h"
+#include "support/error_text.h"
 
 namespace evoball::config {
 namespace {
@@ -62,12 +63,7 @@ std::string Write(Doc d) {
 }
 
 std::string ErrorText(const std::string& text) {
-  try {
-    Read(text);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
+  return InputErrorText([&] { Read(text); });
 }
 
 constexpr const char* kDoc =

@@ -11,36 +11,26 @@
 #include "config/task_config.h"
 #include "config/world_config.h"
 #include "core/error.h"
+#include "support/error_text.h"
 #include "support/test_dir.h"
 
 namespace evoball::config {
 namespace {
 
-/// "file:line: key 'k': message" of the InputError fn throws, or "no error".
-template <class Fn>
-std::string ErrorText(Fn&& fn) {
-  try {
-    fn();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
-
 TEST(ConfigValidationTest, DuplicateKeyNamesBothLines) {
-  EXPECT_EQ(ErrorText([] { ConfigReader::FromString("seed: 1\nseed: 2\n", "t.yaml"); }),
+  EXPECT_EQ(InputErrorText([] { ConfigReader::FromString("seed: 1\nseed: 2\n", "t.yaml"); }),
             "t.yaml:2: key 'seed': duplicate key (first given at line 1)");
-  EXPECT_EQ(ErrorText([] {
+  EXPECT_EQ(InputErrorText([] {
               ConfigReader::FromString("gp:\n  population: 30\n  elitism: 1\n  population: 40\n",
                                        "t.yaml");
             }),
             "t.yaml:4: key 'gp.population': duplicate key (first given at line 2)");
-  EXPECT_EQ(ErrorText([] {
+  EXPECT_EQ(InputErrorText([] {
               ConfigReader::FromString("trials:\n  starts:\n    - {x_m: 1, x_m: 2}\n", "t.yaml");
             }),
             "t.yaml:3: key 'trials.starts[0].x_m': duplicate key (first given at line 3)");
   auto r = ConfigReader::FromString("gp: {}\n", "t.yaml");
-  EXPECT_EQ(ErrorText([&] { r.ApplyOverride("gp={a: 1, a: 2}"); }),
+  EXPECT_EQ(InputErrorText([&] { r.ApplyOverride("gp={a: 1, a: 2}"); }),
             "--set gp={a: 1, a: 2}: key 'gp.a': duplicate key");
 }
 
@@ -49,9 +39,9 @@ TEST(ConfigValidationTest, NumbersMustBeFinite) {
     auto r = ConfigReader::FromString("x: 1\nd: " + v + "\nl: [0, " + v + "]\n", "t.yaml");
     double d = 0;
     std::vector<double> l;
-    EXPECT_EQ(ErrorText([&] { r.Read("d", &d); }),
+    EXPECT_EQ(InputErrorText([&] { r.Read("d", &d); }),
               "t.yaml:2: key 'd': expected a finite number, got '" + v + "'");
-    EXPECT_NE(ErrorText([&] { r.Read("l", &l); })
+    EXPECT_NE(InputErrorText([&] { r.Read("l", &l); })
                   .find("t.yaml:3: key 'l': item 1: expected a "
                         "finite number"),
               std::string::npos);
@@ -63,14 +53,14 @@ TEST(ConfigValidationTest, NanStartHeadingIsRejectedWithItsKey) {
       "trials:\n  starts:\n    - {x_m: 0.12, y_m: 0.12, heading_deg: .nan}\n", "h.yaml");
   auto trials = root.Child("trials");
   int steps = 200;
-  EXPECT_EQ(ErrorText([&] { ReadTrialSpec(trials, world::WorldParams{}, &steps); }),
+  EXPECT_EQ(InputErrorText([&] { ReadTrialSpec(trials, world::WorldParams{}, &steps); }),
             "h.yaml:3: key 'trials.starts[0].heading_deg': expected a finite number, got '.nan'");
 }
 
 std::string GpError(const std::string& yaml) {
   auto root = ConfigReader::FromString(yaml, "t.yaml");
   auto gp = root.Child("gp");
-  return ErrorText([&] { ReadGpParams(gp); });
+  return InputErrorText([&] { ReadGpParams(gp); });
 }
 
 TEST(ConfigValidationTest, SizesAreBoundedAndTheBoundIsNamed) {
@@ -95,23 +85,23 @@ TEST(ConfigValidationTest, SetValueErrorNamesTheFlag) {
   auto root = ConfigReader::FromString("gp:\n  population: 30\n", "c.yaml");
   root.ApplyOverride("gp.population=many");
   auto gp = root.Child("gp");
-  EXPECT_EQ(ErrorText([&] { ReadGpParams(gp); }),
+  EXPECT_EQ(InputErrorText([&] { ReadGpParams(gp); }),
             "--set gp.population=many: key 'gp.population': expected an integer, got 'many'");
   auto wide = ConfigReader::FromString("gp:\n  population: 30\n", "c.yaml");
   wide.ApplyOverride("gp.population=2147483648");
   auto gp_wide = wide.Child("gp");
-  EXPECT_EQ(ErrorText([&] { ReadGpParams(gp_wide); }),
+  EXPECT_EQ(InputErrorText([&] { ReadGpParams(gp_wide); }),
             "--set gp.population=2147483648: key 'gp.population': expected an integer, got "
             "'2147483648' (outside [-2147483648, 2147483647])");
   auto range = ConfigReader::FromString("gp:\n  population: 30\n", "c.yaml");
   range.ApplyOverride("gp={population: 1}");
   auto gp2 = range.Child("gp");
-  EXPECT_EQ(ErrorText([&] { ReadGpParams(gp2); }),
+  EXPECT_EQ(InputErrorText([&] { ReadGpParams(gp2); }),
             "--set gp={population: 1}: key 'gp.population': must be at least 2");
   auto typo = ConfigReader::FromString("gp:\n  population: 30\n", "c.yaml");
   typo.ApplyOverride("gp.populaton=3");
   auto gp3 = typo.Child("gp");
-  EXPECT_EQ(ErrorText([&] { ReadGpParams(gp3); })
+  EXPECT_EQ(InputErrorText([&] { ReadGpParams(gp3); })
                 .rfind("--set gp.populaton=3: key "
                        "'gp.populaton': unknown key",
                        0),
@@ -120,15 +110,15 @@ TEST(ConfigValidationTest, SetValueErrorNamesTheFlag) {
   auto other = ConfigReader::FromString("gp:\n  population: 1\n", "c.yaml");
   other.ApplyOverride("gp.generations=3");
   auto gp4 = other.Child("gp");
-  EXPECT_EQ(ErrorText([&] { ReadGpParams(gp4); }),
+  EXPECT_EQ(InputErrorText([&] { ReadGpParams(gp4); }),
             "c.yaml:2: key 'gp.population': must be at least 2");
 }
 
 TEST(ConfigValidationTest, FileThatIsNotRegularOrTooLargeIsRefusedUnread) {
-  EXPECT_EQ(ErrorText([] { ConfigReader::FromFile("/dev/zero"); }),
+  EXPECT_EQ(InputErrorText([] { ConfigReader::FromFile("/dev/zero"); }),
             "/dev/zero: not a regular file");
   io::TestDir dir;
-  EXPECT_EQ(ErrorText([&] { ConfigReader::FromFile(dir.path()); }),
+  EXPECT_EQ(InputErrorText([&] { ConfigReader::FromFile(dir.path()); }),
             dir.path() + ": not a regular file");
   const std::string big = dir / "big.yaml";
   {
@@ -136,10 +126,10 @@ TEST(ConfigValidationTest, FileThatIsNotRegularOrTooLargeIsRefusedUnread) {
     out << "a: 1\n";
   }
   std::filesystem::resize_file(big, kMaxConfigBytes + 1);
-  EXPECT_EQ(ErrorText([&] { ConfigReader::FromFile(big); }),
+  EXPECT_EQ(InputErrorText([&] { ConfigReader::FromFile(big); }),
             big + ": file is 16777217 bytes, larger than the 16 MiB limit for a config");
   std::filesystem::resize_file(big, 5);
-  EXPECT_EQ(ErrorText([&] { ConfigReader::FromFile(big); }), "no error");
+  EXPECT_EQ(InputErrorText([&] { ConfigReader::FromFile(big); }), "no error");
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 
 #include "config/config_reader.h"
 #include "core/error.h"
+#include "support/error_text.h"
 
 namespace evoball::config {
 namespace {
@@ -33,12 +34,7 @@ StudyConfig FromText(const std::string& text) {
 }
 
 std::string ErrorText(const std::string& text) {
-  try {
-    FromText(text);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
+  return InputErrorText([&] { FromText(text); });
 }
 
 constexpr const char* kHead =
