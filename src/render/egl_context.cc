@@ -140,15 +140,10 @@ const EglApi* LoadEgl(std::string* why) {
   return &api;
 }
 
-std::mutex& ContextMutex() {
-  static std::mutex m;
-  return m;
-}
-
 class EglGlContext final : public GlContext {
  public:
   explicit EglGlContext(const EglApi& api) : api_(api) {
-    std::lock_guard<std::mutex> lock(ContextMutex());
+    const GlExclusive exclusive;
     api_.BindApi(kOpenGlApi);  // the bound API is per thread
     const EGLint attributes[] = {
         kContextMajorVersion,     3,    kContextMinorVersion, 0, kContextProfileMask,
@@ -161,26 +156,22 @@ class EglGlContext final : public GlContext {
           Hex(api_.GetError()) + "); " + kEglHint);
   }
   ~EglGlContext() override {
-    const bool was_current = Unbound();
-    std::lock_guard<std::mutex> lock(ContextMutex());
-    if (was_current) {
-      api_.BindApi(kOpenGlApi);
-      api_.MakeCurrent(api_.display, nullptr, nullptr, nullptr);
-    }
-    // Current on another thread (a worker that made and used it): EGL destroys it when released.
+    const GlExclusive exclusive;
     api_.DestroyContext(api_.display, context_);
   }
   const char* name() const noexcept override { return "egl"; }
   const char* install_hint() const noexcept override { return kEglHint; }
 
  protected:
+  // The current context is per thread and per bound API: bind desktop GL first (the default on
+  // a new thread is GLES).
   void MakeCurrent() noexcept override {
-    // Release first: another context (OSMesa shares Mesa's dispatch) may have taken the thread
-    // since, and EGL skips re-binding a context it believes current. The release applies to the
-    // thread's bound API, so bind desktop GL first (the default on a new thread is GLES).
+    api_.BindApi(kOpenGlApi);
+    api_.MakeCurrent(api_.display, nullptr, nullptr, context_);
+  }
+  void ReleaseCurrent() noexcept override {
     api_.BindApi(kOpenGlApi);
     api_.MakeCurrent(api_.display, nullptr, nullptr, nullptr);
-    api_.MakeCurrent(api_.display, nullptr, nullptr, context_);
   }
 
  private:
@@ -198,6 +189,7 @@ std::unique_ptr<LineCamera> MakeEglCamera(const CameraParams& camera,
   std::string why;
   const EglApi* api = LoadEgl(&why);
   if (api == nullptr) throw RenderUnavailable(why);
+  const GlExclusive exclusive;  // from the context's creation to the camera's warm-up
   return MakeGlCamera(std::make_unique<EglGlContext>(*api), api->gl, camera, world, appearance);
 }
 

@@ -45,22 +45,36 @@
 
 namespace evoball::render {
 
+std::shared_mutex& GlContextsMutex() noexcept {
+  static std::shared_mutex mutex;
+  return mutex;
+}
+
 namespace {
 
-thread_local const GlContext* current_context = nullptr;
+thread_local int exclusive_depth = 0;  // GlExclusive scopes open on this thread
 
 }  // namespace
 
-void GlContext::Bind() noexcept {
-  if (current_context == this) return;
-  MakeCurrent();
-  current_context = this;
+GlExclusive::GlExclusive() {
+  if (exclusive_depth++ == 0) GlContextsMutex().lock();
 }
 
-bool GlContext::Unbound() noexcept {
-  if (current_context != this) return false;
-  current_context = nullptr;
-  return true;
+GlExclusive::~GlExclusive() {
+  if (--exclusive_depth == 0) GlContextsMutex().unlock();
+}
+
+GlDrawing::GlDrawing(GlContext& context) noexcept : context_(context) {
+  if (exclusive_depth == 0) {
+    GlContextsMutex().lock_shared();
+    shared_ = true;
+  }
+  context_.MakeCurrent();
+}
+
+GlDrawing::~GlDrawing() {
+  context_.ReleaseCurrent();
+  if (shared_) GlContextsMutex().unlock_shared();
 }
 
 bool ResolveGlApi(GlLookup lookup, void* user, GlApi* api, std::string* missing) {
@@ -186,14 +200,16 @@ class GlCamera final : public ViewCamera {
                   "refine must be odd, >= 1, and keep the framebuffer within 16384 rows");
     fb_columns_ = optics_.columns * refine_;
     fbo_height_ = std::max(optics_.rows * max_views_ * refine_, kCoverageRows);
-    context_->Bind();
-    const char* version = reinterpret_cast<const char*>(gl_.GetString(GL_VERSION));
-    if (version == nullptr || std::atof(version) < 3.0)
-      throw RenderUnavailable(std::string("no off-screen GL 3.0 (") + context_->name() +
-                              " reports " + (version ? version : "nothing") + "); " +
-                              context_->install_hint());
-    SetUpGl();
-    BuildScene();
+    {
+      const GlDrawing drawing(*context_);
+      const char* version = reinterpret_cast<const char*>(gl_.GetString(GL_VERSION));
+      if (version == nullptr || std::atof(version) < 3.0)
+        throw RenderUnavailable(std::string("no off-screen GL 3.0 (") + context_->name() +
+                                " reports " + (version ? version : "nothing") + "); " +
+                                context_->install_hint());
+      SetUpGl();
+      BuildScene();
+    }
     colour_.resize(static_cast<std::size_t>(fb_columns_) * fbo_height_);
     depth_.resize(colour_.size());
     column_sum_.resize(optics_.columns);
@@ -217,7 +233,7 @@ class GlCamera final : public ViewCamera {
 
   void Coverage(const Pose2& robot, const Vec2* ball, SceneObject object, double half_height_deg,
                 std::vector<double>* out) noexcept override {
-    context_->Bind();
+    const GlDrawing drawing(*context_);
     out->assign(static_cast<std::size_t>(optics_.pixels), 0.0);
     if (object == SceneObject::kBall && ball == nullptr) return;
     const int rows = kCoverageRows;
@@ -247,9 +263,6 @@ class GlCamera final : public ViewCamera {
   }
 
   const char* name() const noexcept override { return context_->name(); }
-
- protected:
-  void BeginFrame() noexcept override { context_->Bind(); }
 
  private:
   void SetUpGl() {
@@ -563,6 +576,7 @@ class GlCamera final : public ViewCamera {
   // Draws views_[0..n) into bands of rows, reads them back and sets irradiance_ to the mean
   // unit-light irradiance per pixel over the views.
   void RenderViews(int n, const Lighting& lighting) noexcept override {
+    const GlDrawing drawing(*context_);
     const int rows = optics_.rows, cols = optics_.columns;
     const float bg = static_cast<float>(background_);
     gl_.ClearColor(bg, bg, bg, 1.0f);
@@ -656,6 +670,7 @@ std::unique_ptr<LineCamera> MakeGlCamera(std::unique_ptr<GlContext> context, con
                                          const CameraParams& camera,
                                          const world::WorldParams& world,
                                          const SceneAppearance& appearance, int refine) {
+  const GlExclusive exclusive;  // the set-up and the warm-up frames, which compile the shaders
   return std::make_unique<GlCamera>(std::move(context), gl, camera, world, appearance, refine);
 }
 

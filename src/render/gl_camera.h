@@ -6,6 +6,7 @@
 #include <GL/gl.h>
 
 #include <memory>
+#include <shared_mutex>
 #include <string>
 
 #include "render/line_camera.h"
@@ -68,25 +69,60 @@ using GlLookup = void* (*)(const char* name, void* user);
 /// function) when one is missing.
 bool ResolveGlApi(GlLookup lookup, void* user, GlApi* api, std::string* missing);
 
-/// An off-screen GL context owned by one camera. Several contexts (even of different kinds: they
-/// share Mesa's dispatch) may live on one thread; GlContext::Bind makes this one current unless
-/// it already is.
+/// An off-screen GL context owned by one camera. A context is current only while a camera draws
+/// with it (GlDrawing), so a camera may be made on one thread, draw on another and be destroyed on
+/// a third: Mesa keeps each thread's current context, and a context left current on a thread that
+/// did not destroy it would be flushed after it was freed when that thread binds another.
 class GlContext {
  public:
   virtual ~GlContext() = default;
-  /// Makes the context current on the calling thread when it is not already.
-  void Bind() noexcept;
   /// The implementation's name ("osmesa", "egl").
   virtual const char* name() const noexcept = 0;
   /// What to install when something fails after the context was made.
   virtual const char* install_hint() const noexcept = 0;
 
  protected:
-  /// Makes the context current on the calling thread (unconditionally).
+  friend class GlDrawing;
+  /// Makes the context current on the calling thread.
   virtual void MakeCurrent() noexcept = 0;
-  /// Forgets this context as the thread's current one (call before destroying it); true when it
-  /// was current.
-  bool Unbound() noexcept;
+  /// Makes no context current on the calling thread (this one is).
+  virtual void ReleaseCurrent() noexcept = 0;
+};
+
+/// Every context of a process draws through the one llvmpipe screen of Mesa, which is not safe
+/// against a context being created or destroyed on one thread while another draws (Mesa 22.3.6:
+/// ThreadSanitizer reports one context's destruction locking a fence mutex that a draw on
+/// another thread destroys, and such draws crash now and then), and whose first frames compile
+/// shaders through LLVM's lazily made globals. Making a camera (its context, set-up and warm-up
+/// frames, which compile the shaders) and destroying a context hold this mutex exclusively
+/// (GlExclusive); drawing holds it shared (GlDrawing).
+std::shared_mutex& GlContextsMutex() noexcept;
+
+/// Holds GlContextsMutex exclusively for its scope, unless the calling thread already does.
+class GlExclusive {
+ public:
+  /// Takes the exclusive hold (or counts one more on this thread).
+  GlExclusive();
+  /// Gives it back when this was the thread's outermost one.
+  ~GlExclusive();
+  GlExclusive(const GlExclusive&) = delete;
+  GlExclusive& operator=(const GlExclusive&) = delete;
+};
+
+/// While it lives, the calling thread draws with context: a shared hold on GlContextsMutex (none
+/// when the thread holds it exclusively) and the context current, both released at the end.
+class GlDrawing {
+ public:
+  /// Takes the hold, then makes context current.
+  explicit GlDrawing(GlContext& context) noexcept;
+  /// Releases the context, then the hold.
+  ~GlDrawing();
+  GlDrawing(const GlDrawing&) = delete;
+  GlDrawing& operator=(const GlDrawing&) = delete;
+
+ private:
+  GlContext& context_;
+  bool shared_ = false;  // whether this holds GlContextsMutex shared
 };
 
 /// A line camera drawing through an already made context and its GL functions (the context must

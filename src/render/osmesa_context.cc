@@ -82,15 +82,10 @@ const OsMesaApi* LoadOsMesa(std::string* why) {
   return &api;
 }
 
-std::mutex& ContextMutex() {
-  static std::mutex m;
-  return m;
-}
-
 class OsMesaGlContext final : public GlContext {
  public:
   explicit OsMesaGlContext(const OsMesaApi& api) : api_(api) {
-    std::lock_guard<std::mutex> lock(ContextMutex());
+    const GlExclusive exclusive;
     const int attributes[] = {OSMESA_FORMAT,
                               OSMESA_RGBA,
                               OSMESA_DEPTH_BITS,
@@ -104,8 +99,7 @@ class OsMesaGlContext final : public GlContext {
                               kOsMesaHint);
   }
   ~OsMesaGlContext() override {
-    Unbound();
-    std::lock_guard<std::mutex> lock(ContextMutex());
+    const GlExclusive exclusive;
     api_.DestroyContext(context_);
   }
   const char* name() const noexcept override { return "osmesa"; }
@@ -115,6 +109,9 @@ class OsMesaGlContext final : public GlContext {
   void MakeCurrent() noexcept override {
     // The camera draws into its own framebuffer object: the context's buffer is a token 4 x 4.
     api_.MakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, 4, 4);
+  }
+  void ReleaseCurrent() noexcept override {
+    api_.MakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
   }
 
  private:
@@ -133,6 +130,7 @@ std::unique_ptr<LineCamera> MakeOsMesaCamera(const CameraParams& camera,
   std::string why;
   const OsMesaApi* api = LoadOsMesa(&why);
   if (api == nullptr) throw RenderUnavailable(why);
+  const GlExclusive exclusive;  // from the context's creation to the camera's warm-up
   return MakeGlCamera(std::make_unique<OsMesaGlContext>(*api), api->gl, camera, world, appearance,
                       refine);
 }

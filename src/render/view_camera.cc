@@ -26,7 +26,6 @@ void ViewCamera::BeginLighting(const Lighting& lighting, const Pose2& robot, Rng
 
 void ViewCamera::Render(const Pose2& robot, const Vec2* ball, const Lighting& lighting, Rng& rng,
                         Frame* out) noexcept {
-  BeginFrame();
   BeginLighting(lighting, robot, rng);
   views_[0] = {PlaceCamera(world_.robot, robot), ball ? *ball : Vec2(0.0, 0.0), ball != nullptr};
   RenderViews(1, lit_);
@@ -36,7 +35,6 @@ void ViewCamera::Render(const Pose2& robot, const Vec2* ball, const Lighting& li
 void ViewCamera::RenderMotion(std::span<const world::Substep> substeps, bool has_ball,
                               const Lighting& lighting, Rng& rng, Frame* out) noexcept {
   EVOBALL_CHECK(!substeps.empty(), "RenderMotion needs at least one substep");
-  BeginFrame();
   const world::Substep& end = substeps.back();
   BeginLighting(lighting, end.robot, rng);
   views_[0] = {PlaceCamera(world_.robot, end.robot), end.ball, has_ball};

@@ -35,8 +35,6 @@ class ViewCamera : public LineCamera {
   ViewCamera(const CameraParams& camera, const world::WorldParams& world,
              const SceneAppearance& appearance);
 
-  /// Called before each frame (a GL camera makes its context current).
-  virtual void BeginFrame() noexcept {}
   /// Sets irradiance_ to the mean unit-light irradiance per pixel over views_[0..n).
   virtual void RenderViews(int n, const Lighting& lighting) noexcept = 0;
 

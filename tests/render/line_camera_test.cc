@@ -411,6 +411,64 @@ TEST_P(LineCameraTest, CameraMadeAndUsedOnAWorkerThreadMatchesTheMainThread) {
   EXPECT_EQ(want.pixels, again.pixels);
 }
 
+// Studies make, use and destroy a camera per cell on every worker thread at once, and evolve
+// makes each worker's camera on the main thread: cameras made, used and destroyed on two threads
+// at the same time, and cameras handed from the thread that made them to another, give the same
+// frames as one thread (under ThreadSanitizer this is the test that finds unsynchronised work
+// inside Mesa between one thread's context destruction and another's drawing).
+TEST_P(LineCameraTest, CamerasOnTwoThreadsAtOnceGiveTheFramesOfOneThread) {
+  constexpr int kCells = 12, kFrames = 10;
+  CameraParams c;
+  ApplyCameraModel(CameraModel::kThesisK213, &c);
+  auto cell_hash = [&](int thread, int cell, LineCamera& cam) {
+    Rng rng(DeriveSeed(99, {static_cast<std::uint64_t>(thread), static_cast<std::uint64_t>(cell)}));
+    Fnv1a h;
+    for (int i = 0; i < kFrames; ++i) {
+      const Pose2 robot{rng.Uniform(0.1, 0.7), rng.Uniform(0.1, 0.6), rng.Uniform(-kPi, kPi)};
+      const Vec2 ball(rng.Uniform(0.1, 0.7), rng.Uniform(0.1, 0.6));
+      const auto substeps = SpinSubsteps(robot, ball, rng.Uniform(-360.0, 360.0), 0.1, 8);
+      Frame f;
+      cam.RenderMotion(substeps, true, Lighting{}, rng, &f);
+      h.Add(f.pixels.data(), f.pixels.size());
+    }
+    return h.value();
+  };
+  std::vector<std::uint64_t> want(2 * kCells), got(2 * kCells), handed(2 * kCells);
+  for (int t = 0; t < 2; ++t) {
+    for (int k = 0; k < kCells; ++k) {
+      auto cam = Make(c);
+      want[t * kCells + k] = cell_hash(t, k, *cam);
+    }
+  }
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 2; ++t) {
+    threads.emplace_back([&, t] {
+      for (int k = 0; k < kCells; ++k) {
+        auto cam = Make(c);
+        got[t * kCells + k] = cell_hash(t, k, *cam);
+      }
+    });
+  }
+  for (std::thread& th : threads) th.join();
+  EXPECT_EQ(got, want);
+  // made here; used and destroyed on a worker while the other worker draws
+  std::vector<std::unique_ptr<LineCamera>> made(2 * kCells);
+  for (auto& m : made) m = Make(c);
+  threads.clear();
+  for (int t = 0; t < 2; ++t) {
+    threads.emplace_back([&, t] {
+      for (int k = 0; k < kCells; ++k) {
+        handed[t * kCells + k] = cell_hash(t, k, *made[t * kCells + k]);
+        made[t * kCells + k].reset();
+      }
+    });
+  }
+  for (std::thread& th : threads) th.join();
+  EXPECT_EQ(handed, want);
+  auto after = Make(c);
+  EXPECT_EQ(cell_hash(0, 0, *after), want[0]);
+}
+
 // The thesis_k213 model's options, each changing the frame as docs/camera.md describes.
 TEST_P(LineCameraTest, ThesisIrisLagsSoTheSameSceneGivesDifferentMeans) {
   // the same scene in ten frames: the idealised iris gives one integration time (one mean up to
