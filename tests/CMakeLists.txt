@@ -46,6 +46,12 @@ foreach(doc README.md ${doc_files})
            COMMAND ${Python3_EXECUTABLE} ${docs_test} --root ${PROJECT_SOURCE_DIR}
                    --bin $<TARGET_FILE_DIR:evoball> --build ${PROJECT_BINARY_DIR} --doc ${doc})
   set_tests_properties(docs.${name} PROPERTIES LABELS docs)
+  if(EVOBALL_SANITIZE OR EVOBALL_TSAN)
+    # a doc's studies run 5 to 20 times slower under a sanitizer (chapter7-sensors' miniature
+    # study: 20 s in the release build, 394 s under TSan at a load average of 5 to 7, and past
+    # tools/test's 1,500 s default when the suite ran beside other builds)
+    set_tests_properties(docs.${name} PROPERTIES TIMEOUT 5400)
+  endif()
   if(doc STREQUAL "docs/python.md" AND NOT EVOBALL_PYTHON_BUILT)
     # its blocks import the module, which this build does not make (a sanitizer build cannot be
     # loaded by python3, or pybind11 is missing): ctest lists the test as not run, not passed
