@@ -17,10 +17,11 @@ import argparse
 import csv
 import math
 import os
+import re
 import shutil
 from collections import defaultdict
 
-from spiral_ablation import export_study  # tools/: the same export of a study folder
+from spiral_ablation import export_study, first_spiraller, median  # tools/: the same definitions
 
 
 def mean_sd(xs):
@@ -43,9 +44,40 @@ def z_test(a, b):
     return z, math.erfc(abs(z) / math.sqrt(2))
 
 
+def natural(name):
+    """Sort key: runs/shipped/s2 before runs/shipped/s10."""
+    return [int(t) if t.isdigit() else t for t in re.split(r"(\d+)", name)]
+
+
 def short(name):
     return os.path.basename(os.path.dirname(name)) + "/" + os.path.basename(name) if (
         name.endswith("best.sexpr")) else os.path.basename(name)
+
+
+def evolution_lines(study, controllers):
+    """The evaluations to each evolved run's first in-sample spiraller (spiral_ablation.py's
+    definition: the evolution's best so far in log.txt reaches 100), when the study folder still
+    has the runs' log.txt (an exported study has not)."""
+    found = []
+    for c in controllers:
+        stats = os.path.join(study, os.path.dirname(c), "stats.csv")
+        if not c.startswith("runs/") or not os.path.exists(
+                os.path.join(os.path.dirname(stats), "log.txt")):
+            continue
+        with open(stats) as f:
+            generations = sum(1 for _ in f) - 2  # header and generation 0
+        (evaluations, event), _, _, _ = first_spiraller(stats, generations)
+        found.append((short(c), evaluations, event))
+    if not found:
+        return []
+    events = [e for _, e, ok in found if ok]
+    lines = ["", "Evaluations to each run's first in-sample spiraller (the evolution's best so far "
+             "reaches a training fitness of 100; `+`: none within the run):", "",
+             ", ".join(f"`{n}` {e:,}{'' if ok else '+'}" for n, e, ok in found), ""]
+    lines.append(f"{len(events)} of {len(found)} runs; "
+                 + (f"median {median(events):,.0f}, range {min(events):,}-{max(events):,}"
+                    if len(events) == len(found) else "censored runs: see the list"))
+    return lines
 
 
 def main():
@@ -71,7 +103,7 @@ def main():
         if float(r["ball_revolutions"]) >= args.min_revolutions:
             d["spins_per_revolution"].append(float(r["spins_per_revolution"]))
             d["steps_per_revolution"].append(float(r["steps_per_revolution"]))
-    controllers = sorted(check)
+    controllers = sorted(check, key=natural)
     spirallers = [c for c in controllers if 2 * check[c][0] >= check[c][1]]
 
     def fmt(xs, digits=1):
@@ -120,6 +152,7 @@ def main():
             f"{fmt(pooled['bullet']['spins_per_revolution'])} | 19 | 10 ± 1 |",
             f"| time steps per ball revolution | {fmt(pooled['lut']['steps_per_revolution'], 0)} | "
             f"{fmt(pooled['bullet']['steps_per_revolution'], 0)} | 326 | 230 ± 40 |"]
+    out += evolution_lines(args.study, controllers)
     text = "\n".join(out) + "\n"
     print(text)
     if args.out:
@@ -129,7 +162,7 @@ def main():
         import matplotlib
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
-        fig, axes = plt.subplots(1, 2, figsize=(10, 3.8))
+        fig, axes = plt.subplots(1, 2, figsize=(max(10, 0.7 * len(spirallers) + 4), 4.2))
         names = [short(c) for c in spirallers] + ["thesis"]
         for ax, metric, thesis, label in (
                 (axes[0], "spins_per_revolution", (19, 10, 1), "spins per ball revolution"),
@@ -146,7 +179,7 @@ def main():
             ax.bar([i + 0.18], [thesis[1]], 0.36, yerr=[thesis[2]], color="C1", hatch="//",
                    alpha=0.6, capsize=3, label="thesis: reality")
             ax.set_xticks(range(len(names)))
-            ax.set_xticklabels(names, fontsize=8)
+            ax.set_xticklabels(names, fontsize=7, rotation=45, ha="right")
             ax.set_ylabel(label)
         axes[0].legend(fontsize=7)
         fig.suptitle(f"table 8.2: trials with >= {args.min_revolutions:g} revolutions, mean +- sd")
