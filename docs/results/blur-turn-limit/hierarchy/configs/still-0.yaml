@@ -6,7 +6,7 @@ lut:
   end_on_ball_in_goal: true
 fitness:
   goal_scale_m: 0.5
-children: [configs/primitives/pushing_s4.txt, configs/primitives/spiralling_limit45_s1.txt]
+children: [configs/primitives/pushing_s4.txt, configs/primitives/spiralling_limit45_s5.txt]
 trials:
   steps: 500
   repeats: 5
@@ -40,5 +40,6 @@ sensors:
 camera:
   blur:
     enabled: false
-tables:
-  odometry: /tmp/k213/odometry_limit45.txt
+world:
+  robot:
+    max_turn_dps: 45

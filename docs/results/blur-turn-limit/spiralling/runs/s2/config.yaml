@@ -41,5 +41,6 @@ gp:
     count: 4
     migration_interval: 10
     migrants: 2
-tables:
-  odometry: /tmp/k213/odometry_limit45.txt
+world:
+  robot:
+    max_turn_dps: 45
