@@ -103,6 +103,43 @@ class Rng {
     has_spare_ = true;
     return u * f;
   }
+  /// n standard normal deviates into out: the same values as n calls of Normal() and the same
+  /// state after (the cached second value included). The accepted pairs are drawn first, then
+  /// their logarithms and square roots are taken in a loop of independent calls, which overlap.
+  void Normals(double* out, int n) noexcept {
+    int i = 0;
+    if (n > 0 && has_spare_) {
+      has_spare_ = false;
+      out[i++] = spare_;
+    }
+    constexpr int kChunk = 32;                                      // pairs per batch
+    double u[kChunk + 1], v[kChunk + 1], s[kChunk + 1], f[kChunk];  // + 1: a rejected draw's slot
+    while (i < n) {
+      const int pairs = (n - i + 1) / 2 < kChunk ? (n - i + 1) / 2 : kChunk;
+      // Normal()'s rejection loop for each pair, without a branch on the outcome: every
+      // candidate is stored and the slot advances only when it is accepted
+      for (int k = 0; k < pairs;) {
+        const double a = 2.0 * Uniform() - 1.0;
+        const double b = 2.0 * Uniform() - 1.0;
+        const double q = a * a + b * b;
+        u[k] = a;
+        v[k] = b;
+        s[k] = q;
+        k += static_cast<int>(q < 1.0 && q != 0.0);
+      }
+      for (int k = 0; k < pairs; ++k) f[k] = std::log(s[k]);
+      for (int k = 0; k < pairs; ++k) f[k] = std::sqrt(-2.0 * f[k] / s[k]);
+      for (int k = 0; k < pairs; ++k) {
+        out[i++] = u[k] * f[k];
+        if (i < n) {
+          out[i++] = v[k] * f[k];
+        } else {
+          spare_ = v[k] * f[k];
+          has_spare_ = true;
+        }
+      }
+    }
+  }
   /// Normal deviate with the given mean and standard deviation.
   double Normal(double mean, double sd) { return mean + sd * Normal(); }
 

@@ -39,11 +39,6 @@ std::vector<world::Substep> SpinSubsteps(const Pose2& end, const Vec2& ball, dou
   return out;
 }
 
-int SubsampledSource(int i, int full_pixels, int output_pixels) noexcept {
-  const int k = full_pixels / output_pixels;
-  return i * k + k / 2;
-}
-
 void ApplyCameraModel(CameraModel model, CameraParams* c) {
   const CameraParams idealised;
   c->model = model;
@@ -186,15 +181,18 @@ bool SeeBallDiscAngles(const CameraPlacement& cam, const Vec2& ball_xy, double r
 
 namespace {
 
-// Index i with substeps[i].t_s <= t < substeps[i+1].t_s and the fraction between them.
-std::size_t Bracket(std::span<const world::Substep> s, double t, double* fraction) {
+// Index i with substeps[i].t_s <= t < substeps[i+1].t_s and the fraction between them. The
+// search starts at from when substep from is not later than t: every earlier substep is then
+// not later than t either (they are sorted), so the search from 0 would pass them all.
+std::size_t Bracket(std::span<const world::Substep> s, double t, double* fraction,
+                    std::size_t from = 0) {
   *fraction = 0.0;
   if (s.size() == 1 || t <= s.front().t_s) return 0;
   if (t >= s.back().t_s) {
     *fraction = 1.0;
     return s.size() - 2;
   }
-  std::size_t i = 0;
+  std::size_t i = from + 1 < s.size() && s[from].t_s <= t ? from : 0;
   while (i + 2 < s.size() && s[i + 1].t_s <= t) ++i;
   const double dt = s[i + 1].t_s - s[i].t_s;
   *fraction = dt > 0.0 ? (t - s[i].t_s) / dt : 1.0;
@@ -218,6 +216,24 @@ Vec2 BallAt(std::span<const world::Substep> s, double t_s) noexcept {
   const std::size_t i = Bracket(s, t_s, &f);
   if (s.size() == 1) return s[0].ball;
   return s[i].ball + f * (s[i + 1].ball - s[i].ball);
+}
+
+void SubstepAt(std::span<const world::Substep> s, double t_s, std::size_t* from, Pose2* robot,
+               Vec2* ball) noexcept {
+  if (s.size() == 1) {
+    *robot = s[0].robot;
+    *ball = s[0].ball;
+    return;
+  }
+  double f = 0.0;
+  const std::size_t i = Bracket(s, t_s, &f, *from);
+  *from = i;
+  // RobotAt's and BallAt's arithmetic
+  const Pose2& a = s[i].robot;
+  const Pose2& b = s[i + 1].robot;
+  *robot = {a.x + f * (b.x - a.x), a.y + f * (b.y - a.y),
+            WrapAngle(a.theta + f * WrapAngle(b.theta - a.theta))};
+  *ball = s[i].ball + f * (s[i + 1].ball - s[i].ball);
 }
 
 double PatchFactor(const Lighting& lighting, const Vec2& point) noexcept {
@@ -340,9 +356,12 @@ void ApplyResponse(const CameraParams& camera, const Lighting& lighting,
       255.0 * camera.gain * lighting.level * integration_s / camera.reference_integration_s;
   const bool noise = camera.noise_sd > 0.0;
   const bool knee = camera.response_knee < 255.0;
+  // the pixels' deviates in one batch: the same values as a Normal() per pixel
+  std::array<double, kMaxCameraPixels> z;
+  if (noise) rng.Normals(z.data(), full);
   for (int p = 0; p < full; ++p) {
     double v = scale * out->irradiance[p] * prnu[p];
-    if (noise) v += camera.noise_sd * rng.Normal();
+    if (noise) v += camera.noise_sd * z[p];
     if (knee) v = ResponseCurve(camera, v);
     // round half to even (as std::nearbyint in the default mode, without its libm call)
     constexpr double kRound = 0x1.8p52;

@@ -72,6 +72,12 @@ bool SeeBallDiscAngles(const CameraPlacement& cam, const Vec2& ball_xy, double r
 Pose2 RobotAt(std::span<const world::Substep> substeps, double t_s) noexcept;
 /// Ball centre at time t_s, linear between substeps, clamped.
 Vec2 BallAt(std::span<const world::Substep> substeps, double t_s) noexcept;
+/// RobotAt and BallAt at time t_s in one (the same values), with the search for t_s's substeps
+/// starting at *from (any substep index: the search restarts from the first when that substep
+/// is later than t_s), which is set to where it ended: for increasing times, as a blurred frame's
+/// sub-frames, each search starts where the last one ended.
+void SubstepAt(std::span<const world::Substep> substeps, double t_s, std::size_t* from,
+               Pose2* robot, Vec2* ball) noexcept;
 
 /// Light scale at a floor-plane point from the shaded patches (product over patches), [0, 1].
 double PatchFactor(const Lighting& lighting, const Vec2& point) noexcept;

@@ -201,6 +201,9 @@ std::vector<world::Substep> SpinSubsteps(const Pose2& end, const Vec2& ball, dou
 
 /// Index of the full-resolution pixel that sub-sampled pixel i reads (the centre-most pixel of
 /// its group of full/output pixels).
-int SubsampledSource(int i, int full_pixels, int output_pixels) noexcept;
+inline int SubsampledSource(int i, int full_pixels, int output_pixels) noexcept {
+  const int k = full_pixels / output_pixels;
+  return i * k + k / 2;
+}
 
 }  // namespace evoball::render

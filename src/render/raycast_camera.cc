@@ -689,7 +689,9 @@ class RaycastCamera final : public ViewCamera {
     imp->row_lo = 0;
     imp->row_hi = rows_;
     const Vec3 rel = disc.centre - cam.position;
-    const double h = std::hypot(rel.x(), rel.y());
+    // not std::hypot (a slow call): the bounds carry a margin of 1e-3 in tan, so an ulp in h
+    // cannot move a row that the ball reaches out of them
+    const double h = std::sqrt(rel.x() * rel.x() + rel.y() * rel.y());
     const double d2 = rel.squaredNorm();
     const double r = 1.02 * world_.ball.radius_m;
     if (!(h > 1e-9) || !(d2 > 4.0 * r * r)) return;

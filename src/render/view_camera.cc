@@ -47,9 +47,13 @@ void ViewCamera::RenderMotion(std::span<const world::Substep> substeps, bool has
   const int n =
       SubframeCount(camera_, MotionPixels(camera_, world_.robot, substeps, has_ball, t0, t1));
   if (n > 1) {
+    std::size_t from = 0;  // the sub-frames' times increase: each search starts at the last
     for (int k = 0; k < n; ++k) {
       const double t = t0 + t_int * (k + rng.Uniform()) / n;
-      views_[k] = {PlaceCamera(world_.robot, RobotAt(substeps, t)), BallAt(substeps, t), has_ball};
+      Pose2 robot;
+      Vec2 ball;
+      SubstepAt(substeps, t, &from, &robot, &ball);
+      views_[k] = {PlaceCamera(world_.robot, robot), ball, has_ball};
     }
     RenderViews(n, lit_);
   }

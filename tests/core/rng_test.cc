@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <set>
+#include <vector>
 
 #include "core/hash.h"
 
@@ -65,6 +68,28 @@ TEST(RngTest, NormalMoments) {
   const double mean = sum / n;
   EXPECT_NEAR(mean, 2.0, 0.03);
   EXPECT_NEAR(std::sqrt(sum2 / n - mean * mean), 3.0, 0.03);
+}
+
+TEST(RngTest, NormalsGivesTheSameValuesAndStateAsNormalCalls) {
+  // counts below, at and above a batch of 32 pairs, odd and even, with and without a cached
+  // second value at the start
+  for (int n : {0, 1, 2, 3, 31, 63, 64, 65, 127, 200}) {
+    for (bool spare : {false, true}) {
+      Rng a(static_cast<std::uint64_t>(100 + n)), b(static_cast<std::uint64_t>(100 + n));
+      if (spare) {
+        EXPECT_EQ(a.Normal(), b.Normal());
+      }
+      std::vector<double> calls(static_cast<std::size_t>(n)), batch(calls.size());
+      for (double& z : calls) z = a.Normal();
+      b.Normals(batch.data(), n);
+      for (int i = 0; i < n; ++i)
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(calls[i]), std::bit_cast<std::uint64_t>(batch[i]))
+            << "n " << n << ", spare " << spare << ", deviate " << i;
+      // the same cached second value and generator state after
+      EXPECT_EQ(a.Normal(), b.Normal()) << "n " << n << ", spare " << spare;
+      EXPECT_EQ(a.state(), b.state()) << "n " << n << ", spare " << spare;
+    }
+  }
 }
 
 TEST(RngTest, GoldenHashPinsTheStream) {

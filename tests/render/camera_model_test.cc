@@ -51,6 +51,44 @@ TEST(CameraModel, InterpolatesSubstepsTheShortWayRound) {
   EXPECT_NEAR(RobotAt(s, 5.0).x, 0.3, 1e-12);
 }
 
+TEST(CameraModel, SubstepAtGivesRobotAtAndBallAtFromAnyStartingSubstep) {
+  // 21 substeps with a repeated time, a heading across +-pi and a moving ball
+  std::vector<world::Substep> s;
+  for (int i = 0; i < 21; ++i) {
+    const double t = 0.01 * (i == 7 ? 6 : i);
+    s.push_back(
+        {t, {0.1 + 0.01 * i, 0.2 - 0.003 * i, WrapAngle(2.9 + 0.05 * i)}, {0.5 + 0.002 * i, 0.4}});
+  }
+  const auto same = [&](double t, std::size_t* from) {
+    Pose2 robot;
+    Vec2 ball;
+    SubstepAt(s, t, from, &robot, &ball);
+    const Pose2 r = RobotAt(s, t);
+    const Vec2 b = BallAt(s, t);
+    return robot.x == r.x && robot.y == r.y && robot.theta == r.theta && ball == b;
+  };
+  Rng rng(3);
+  std::size_t increasing = 0;
+  for (int k = 0; k < 400; ++k) {
+    // increasing times (before, inside and after the substeps), each search from the last
+    const double t = -0.02 + 0.25 * k / 400.0;
+    EXPECT_TRUE(same(t, &increasing)) << "t " << t;
+    // any time from any starting substep (later ones than t included)
+    std::size_t from = rng.UniformInt(0, 20);
+    const double u = rng.Uniform(-0.01, 0.21);
+    EXPECT_TRUE(same(u, &from)) << "t " << u;
+    EXPECT_LE(from, 19u);
+  }
+  EXPECT_GT(increasing, 0u);
+  const std::vector<world::Substep> one = {{0.0, {0.1, 0.2, 1.0}, {0.5, 0.5}}};
+  std::size_t from = 0;
+  Pose2 robot;
+  Vec2 ball;
+  SubstepAt(one, 0.3, &from, &robot, &ball);
+  EXPECT_EQ(robot.theta, 1.0);
+  EXPECT_EQ(ball, Vec2(0.5, 0.5));
+}
+
 TEST(CameraModel, PatchesAndIris) {
   Lighting l;
   l.patches.push_back({Vec2(0.0, 0.0), 0.1, 0.5, 0.1});
