@@ -203,10 +203,12 @@ EVOBALL_AVX512_INLINE V8d AddBall(const ColumnScene& sc, const Eye& eye, const C
     // nearest texel of the alpha disc (BallSampleAt), only near the rim
     const V8l rim = uc * uc + vc * vc > kSure;
     if (Any(rim)) {
-      const V8l ti0 = TruncInt(0.5 * (uc + 1.0) * double{kDiscTexels});
-      const V8l tj0 = TruncInt(0.5 * (vc + 1.0) * double{kDiscTexels});
-      const V8d tx = ToDouble(ti0 < texel_max ? ti0 : texel_max) + 0.5 - kHalf;
-      const V8d ty = ToDouble(tj0 < texel_max ? tj0 : texel_max) + 0.5 - kHalf;
+      // 0.5 (u + 1) 512 is (u + 1) 256 and ti + 0.5 - 256 is ti - 255.5, exactly (scaling by a
+      // power of two, and small integers and halves)
+      const V8l ti0 = TruncInt((uc + 1.0) * kHalf);
+      const V8l tj0 = TruncInt((vc + 1.0) * kHalf);
+      const V8d tx = ToDouble(ti0 < texel_max ? ti0 : texel_max) - (kHalf - 0.5);
+      const V8d ty = ToDouble(tj0 < texel_max ? tj0 : texel_max) - (kHalf - 0.5);
       hit &= ~(rim & (tx * tx + ty * ty > kHalf * kHalf));
     }
     // shading (BallSampleAt)
@@ -217,7 +219,7 @@ EVOBALL_AVX512_INLINE V8d AddBall(const ColumnScene& sc, const Eye& eye, const C
     const V8d fu = gu - ToDouble(gi), fv = gv - ToDouble(gj);
     const V8l cell = gj * kBallSide + gi;
     const V8d c00 = Lookup(g, 16, cell), c11 = Lookup(g, 16, cell + (kBallSide + 1));
-    const V8d side = Select(fu >= fv, Lookup(g, 16, cell + 1), Lookup(g, 16, cell + kBallSide));
+    const V8d side = Lookup(g, 16, fu >= fv ? cell + 1 : cell + kBallSide);
     const V8d lo = Select(fv < fu, fv, fu);
     const V8d grey = c00 + Abs(fu - fv) * (side - c00) + lo * (c11 - c00);
     // the scene's grey at this row (SceneGrey)
