@@ -17,18 +17,20 @@ ViewCamera::ViewCamera(const CameraParams& camera, const world::WorldParams& wor
   lit_.patches.reserve(kReservedPatches);
 }
 
-void ViewCamera::BeginLighting(const Lighting& lighting, const Pose2& robot, Rng& rng) noexcept {
+void ViewCamera::BeginLighting(const Lighting& lighting, const Pose2& robot,
+                               const CameraPlacement& cam, Rng& rng) noexcept {
   history_z_ = IrisHasHistory(camera_) ? rng.Normal() : 0.0;
   CameraLighting(camera_, world_, lighting, &lit_);
-  turret_factor_ = PatchFactor(lit_, PlaceCamera(world_.robot, robot).position.head<2>());
+  turret_factor_ = PatchFactor(lit_, cam.position.head<2>());
   AddRobotShadow(camera_, world_.robot, robot, &lit_);
 }
 
 void ViewCamera::Render(const Pose2& robot, const Vec2* ball, const Lighting& lighting, Rng& rng,
                         Frame* out) noexcept {
   BeginFrame();
-  BeginLighting(lighting, robot, rng);
-  views_[0] = {PlaceCamera(world_.robot, robot), ball ? *ball : Vec2(0.0, 0.0), ball != nullptr};
+  const CameraPlacement cam = PlaceCamera(world_.robot, robot);
+  BeginLighting(lighting, robot, cam, rng);
+  views_[0] = {cam, ball ? *ball : Vec2(0.0, 0.0), ball != nullptr};
   RenderViews(1, lit_);
   Finish(lit_, 1, rng, out);
 }
@@ -38,8 +40,9 @@ void ViewCamera::RenderMotion(std::span<const world::Substep> substeps, bool has
   EVOBALL_CHECK(!substeps.empty(), "RenderMotion needs at least one substep");
   BeginFrame();
   const world::Substep& end = substeps.back();
-  BeginLighting(lighting, end.robot, rng);
-  views_[0] = {PlaceCamera(world_.robot, end.robot), end.ball, has_ball};
+  const CameraPlacement cam = PlaceCamera(world_.robot, end.robot);
+  BeginLighting(lighting, end.robot, cam, rng);
+  views_[0] = {cam, end.ball, has_ball};
   RenderViews(1, lit_);
   const double t_int = Exposure(lit_);
   const double t1 = end.t_s;

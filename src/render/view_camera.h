@@ -54,9 +54,10 @@ class ViewCamera : public LineCamera {
   static constexpr std::size_t kReservedPatches = 16;
 
   // Draws the iris's history (when the camera has one), sets lit_ to the frame's light with the
-  // camera's gradient and the robot's shadow at robot, and the turret's factor (without the
-  // shadow: the light sensor sits on top of the robot).
-  void BeginLighting(const Lighting& lighting, const Pose2& robot, Rng& rng) noexcept;
+  // camera's gradient and the robot's shadow at robot, and the turret's factor at cam, the
+  // camera's placement at robot (without the shadow: the light sensor sits on top of the robot).
+  void BeginLighting(const Lighting& lighting, const Pose2& robot, const CameraPlacement& cam,
+                     Rng& rng) noexcept;
   // The iris's integration time for the current irradiance_, s (sets light_sensor_).
   double Exposure(const Lighting& lighting) noexcept;
   // Applies the response for the frame and fills out.
