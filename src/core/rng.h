@@ -9,6 +9,10 @@
 #include <cstdint>
 #include <initializer_list>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace evoball {
 
 /// One SplitMix64 step: advances state and returns a well-mixed 64-bit value.
@@ -128,7 +132,17 @@ class Rng {
         k += static_cast<int>(q < 1.0 && q != 0.0);
       }
       for (int k = 0; k < pairs; ++k) f[k] = std::log(s[k]);
-      for (int k = 0; k < pairs; ++k) f[k] = std::sqrt(-2.0 * f[k] / s[k]);
+      // sqrt(-2 log(s) / s): a correctly rounded division and square root (of a positive value),
+      // two at a time where SSE2 has them, which std::sqrt's errno check keeps from vectorising
+      int j = 0;
+#if defined(__SSE2__)
+      for (; j + 1 < pairs; j += 2) {
+        const __m128d q =
+            _mm_div_pd(_mm_mul_pd(_mm_set1_pd(-2.0), _mm_loadu_pd(f + j)), _mm_loadu_pd(s + j));
+        _mm_storeu_pd(f + j, _mm_sqrt_pd(q));
+      }
+#endif
+      for (; j < pairs; ++j) f[j] = std::sqrt(-2.0 * f[j] / s[j]);
       for (int k = 0; k < pairs; ++k) {
         out[i++] = u[k] * f[k];
         if (i < n) {
