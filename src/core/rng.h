@@ -9,6 +9,10 @@
 #include <cstdint>
 #include <initializer_list>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace evoball {
 
 /// One SplitMix64 step: advances state and returns a well-mixed 64-bit value.
@@ -102,6 +106,53 @@ class Rng {
     spare_ = v * f;
     has_spare_ = true;
     return u * f;
+  }
+  /// n standard normal deviates into out: the same values as n calls of Normal() and the same
+  /// state after (the cached second value included). The accepted pairs are drawn first, then
+  /// their logarithms and square roots are taken in a loop of independent calls, which overlap.
+  void Normals(double* out, int n) noexcept {
+    int i = 0;
+    if (n > 0 && has_spare_) {
+      has_spare_ = false;
+      out[i++] = spare_;
+    }
+    constexpr int kChunk = 32;                                      // pairs per batch
+    double u[kChunk + 1], v[kChunk + 1], s[kChunk + 1], f[kChunk];  // + 1: a rejected draw's slot
+    while (i < n) {
+      const int pairs = (n - i + 1) / 2 < kChunk ? (n - i + 1) / 2 : kChunk;
+      // Normal()'s rejection loop for each pair, without a branch on the outcome: every
+      // candidate is stored and the slot advances only when it is accepted
+      for (int k = 0; k < pairs;) {
+        const double a = 2.0 * Uniform() - 1.0;
+        const double b = 2.0 * Uniform() - 1.0;
+        const double q = a * a + b * b;
+        u[k] = a;
+        v[k] = b;
+        s[k] = q;
+        k += static_cast<int>(q < 1.0 && q != 0.0);
+      }
+      for (int k = 0; k < pairs; ++k) f[k] = std::log(s[k]);
+      // sqrt(-2 log(s) / s): a correctly rounded division and square root (of a positive value),
+      // two at a time where SSE2 has them, which std::sqrt's errno check keeps from vectorising
+      int j = 0;
+#if defined(__SSE2__)
+      for (; j + 1 < pairs; j += 2) {
+        const __m128d q =
+            _mm_div_pd(_mm_mul_pd(_mm_set1_pd(-2.0), _mm_loadu_pd(f + j)), _mm_loadu_pd(s + j));
+        _mm_storeu_pd(f + j, _mm_sqrt_pd(q));
+      }
+#endif
+      for (; j < pairs; ++j) f[j] = std::sqrt(-2.0 * f[j] / s[j]);
+      for (int k = 0; k < pairs; ++k) {
+        out[i++] = u[k] * f[k];
+        if (i < n) {
+          out[i++] = v[k] * f[k];
+        } else {
+          spare_ = v[k] * f[k];
+          has_spare_ = true;
+        }
+      }
+    }
   }
   /// Normal deviate with the given mean and standard deviation.
   double Normal(double mean, double sd) { return mean + sd * Normal(); }
