@@ -105,12 +105,12 @@ bool RunOne(const BenchRenderOptions& o, render::GlBackend backend, Result* resu
       cam->name(), cam->full_pixels(), threads ? threads : "(unset)", o.repetitions, frames,
       blur_frames);
   fmt::print("{:<34} {:>10} {:>10}\n", "", "wall us", "cpu us");
-  fmt::print("{:<34} {:>10.1f} {:>10.1f}   (target <= 30)\n", "still frame", still.wall_us,
+  fmt::print("{:<34} {:>10.2f} {:>10.2f}   (target <= 30)\n", "still frame", still.wall_us,
              still.cpu_us);
-  fmt::print("{:<34} {:>10.1f} {:>10.1f}   (target <= 500 at 360 dps)\n",
+  fmt::print("{:<34} {:>10.2f} {:>10.2f}   (target <= 500 at 360 dps)\n",
              fmt::format("spinning {} dps, {} sub-frames", o.spin_dps, subframes), blur.wall_us,
              blur.cpu_us);
-  fmt::print("{:<34} {:>10.1f} {:>10.1f}   = {:.0f} images/s wall, {:.0f} per cpu-s\n",
+  fmt::print("{:<34} {:>10.2f} {:>10.2f}   = {:.0f} images/s wall, {:.0f} per cpu-s\n",
              "dataset frame (random)", dataset.wall_us, dataset.cpu_us, 1e6 / dataset.wall_us,
              1e6 / dataset.cpu_us);
   *result = {cam->name(), still, blur, dataset, subframes};
