@@ -9,7 +9,8 @@ first full circle, 2 L / (2 pi) with L the robot's path length from the start to
 the turn reaches 360 degrees (the mean curvature over that turn; L includes the first contact
 with the ball, a few cm). Per backend over all folders given: trials, trials with a full circle,
 the diameter's median and quartiles, the share of those orbits wider than the pitch's 0.7 m
-width, the share whose robot touched a wall during the circle, and the goals of the trials with
+width, the share whose robot touched a wall during the circle, the share of the circle's steps in
+which the robot touches the ball (median), and the goals of the trials with
 and without a full circle; then, over the steps in which the robot touches the ball, the
 diameter 2 L / |turn| of its path while it pushes (trials turning by 10 degrees or more in
 contact), whether or not the circle closes.
@@ -35,16 +36,18 @@ def Trials(folder):
 
 
 def FirstCircle(steps):
-    """(diameter m, touched a wall) of the first full circle, or None."""
-    turn, length, wall = 0.0, 0.0, False
-    for a, b in zip(steps, steps[1:]):
+    """(diameter m, touched a wall, share of its steps touching the ball) of the first full
+    circle, or None."""
+    turn, length, wall, contact = 0.0, 0.0, False, 0
+    for k, (a, b) in enumerate(zip(steps, steps[1:]), 1):
+        contact += b["robot_ball"] == "1"
         turn += math.remainder(float(b["robot_theta_rad"]) - float(a["robot_theta_rad"]),
                                2 * math.pi)
         length += math.dist((float(a["robot_x_m"]), float(a["robot_y_m"])),
                             (float(b["robot_x_m"]), float(b["robot_y_m"])))
         wall = wall or b["robot_wall"] == "1"
         if abs(turn) >= 2 * math.pi:
-            return length / math.pi, wall
+            return length / math.pi, wall, contact / k
     return None
 
 
@@ -72,9 +75,9 @@ def main():
         sys.exit(__doc__)
     print("| backend | trials | with a full circle | orbit diameter, m, median (quartiles) | "
           "orbits wider than 0.7 m | orbits touching a wall | goals: trials with a full circle "
-          "/ without | trials turning while pushing | diameter of the path while pushing, m, "
+          "/ without | steps touching the ball during the circle, median share | trials turning while pushing | diameter of the path while pushing, m, "
           "median (quartiles) | wider than 0.7 m |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     for arg in sys.argv[1:]:
         backend, folders = arg.split("=", 1)
         n, circles, goals_c, goals_n, pushing = 0, [], 0, 0, []
@@ -95,7 +98,9 @@ def main():
         k = len(circles)
         print(f"| {backend} | {n} | {k} | {Quartiles(d) if d else '-'} | "
               f"{sum(x > PITCH_WIDTH_M for x in d)}/{k} | {sum(c[1] for c in circles)}/{k} | "
-              f"{goals_c}/{k} / {goals_n}/{n - k} | {len(pushing)} | "
+              f"{goals_c}/{k} / {goals_n}/{n - k} | "
+              f"{statistics.median(c[2] for c in circles) if circles else float('nan'):.2f} | "
+              f"{len(pushing)} | "
               f"{Quartiles(pushing) if pushing else '-'} | "
               f"{sum(x > PITCH_WIDTH_M for x in pushing)}/{len(pushing)} |")
 
