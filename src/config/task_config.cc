@@ -85,6 +85,9 @@ tasks::TrialSpec ReadTrialSpec(ConfigReader& section, const world::WorldParams& 
   for (ConfigReader& s : section.ChildList("starts"))
     spec.starts.push_back(ReadStart(s, world, ball));
   section.Require(!spec.starts.empty(), "starts", "needs at least one start state");
+  section.Require(spec.subset_starts <= static_cast<int>(spec.starts.size()), "subset_starts",
+                  fmt::format("is {}, more than the {} starts (0: every start)", spec.subset_starts,
+                              spec.starts.size()));
   section.Finish();
   return spec;
 }

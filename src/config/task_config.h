@@ -45,6 +45,8 @@ void Serialize(Archive* a, tasks::TrialSpec* spec) {
   a->Field("select_candidates", &spec->select_candidates,
            Check::InRange(0, 100000).With("(0: no re-evaluation)"));
   a->Field("select_repeats", &spec->select_repeats, Check::InRange(1, 10000));
+  a->Field("subset_starts", &spec->subset_starts,
+           Check::InRange(0, 100000).With("(starts per generation in evolution; 0: every start)"));
 }
 
 /// Reads a `trials:` section over defaults; starts are checked against the pitch (inside it,

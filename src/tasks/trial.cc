@@ -8,6 +8,9 @@
 namespace evoball::tasks {
 namespace {
 
+// Purpose key of the training-subset stream: Rng::Derive(run seed, {kSubsetKey, generation}).
+constexpr std::uint64_t kSubsetKey = 0x5375627365745354ULL;
+
 constexpr std::array<std::string_view, 4> kCombinationNames{"mean", "min", "median", "mean_of_min"};
 
 TrajectoryPoint MakePoint(const world::Observation& obs, const world::MotorCommand& command,
@@ -101,36 +104,73 @@ double CombineFitness(Combination combination, const std::vector<double>& fitnes
   }
 }
 
+void SubsetStarts(std::uint64_t run_seed, std::uint64_t generation, int num_starts, int k,
+                  std::vector<int>* starts) {
+  starts->clear();
+  for (int s = 0; s < num_starts; ++s) starts->push_back(s);
+  if (k <= 0 || k >= num_starts) return;
+  // partial Fisher-Yates: the first k places are a uniform draw without replacement
+  Rng rng(DeriveSeed(run_seed, {kSubsetKey, generation}));
+  for (int i = 0; i < k; ++i) {
+    const int j = i + static_cast<int>(rng.UniformInt(static_cast<std::uint64_t>(num_starts - i)));
+    std::swap((*starts)[i], (*starts)[j]);
+  }
+  starts->resize(static_cast<std::size_t>(k));
+  std::sort(starts->begin(), starts->end());
+}
+
 Evaluator::Evaluator(world::Backend& backend, const world::WorldParams& world, const TaskSpec& task)
     : backend_(backend), world_(world), task_(task) {
   const auto n = static_cast<std::size_t>(task.trials.NumTrials());
   outcomes_.reserve(n);
   fitnesses_.reserve(n);
   scratch_.reserve(n);
+  trial_starts_.reserve(n);
+  subset_.reserve(task.trials.starts.size());
+}
+
+void Evaluator::RunStart(Controller& controller, std::uint64_t run_seed, std::uint64_t generation,
+                         std::uint64_t individual, int s, std::vector<TrialRecord>* records) {
+  const TrialSpec& trials = task_.trials;
+  for (int r = 0; r < trials.repeats; ++r) {
+    const int index = s * trials.repeats + r;
+    const std::uint64_t seed =
+        TrialSeed(run_seed, generation, individual, static_cast<std::uint64_t>(index));
+    TrialRecord* record = &record_;
+    if (records) record = &records->emplace_back();
+    record->trial = index;
+    record->start = s;
+    record->repeat = r;
+    RunTrial(backend_, controller, world_, task_.fitness, trials.starts[s], seed,
+             records != nullptr, record);
+    outcomes_.push_back(record->outcome);
+    fitnesses_.push_back(record->outcome.fitness);
+    trial_starts_.push_back(s);
+  }
 }
 
 double Evaluator::Evaluate(Controller& controller, std::uint64_t run_seed, std::uint64_t generation,
                            std::uint64_t individual, std::vector<TrialRecord>* records) {
   outcomes_.clear();
   fitnesses_.clear();
+  trial_starts_.clear();
   if (records) records->clear();
   const TrialSpec& trials = task_.trials;
-  int index = 0;
-  for (int s = 0; s < static_cast<int>(trials.starts.size()); ++s) {
-    for (int r = 0; r < trials.repeats; ++r, ++index) {
-      const std::uint64_t seed =
-          TrialSeed(run_seed, generation, individual, static_cast<std::uint64_t>(index));
-      TrialRecord* record = &record_;
-      if (records) record = &records->emplace_back();
-      record->trial = index;
-      record->start = s;
-      record->repeat = r;
-      RunTrial(backend_, controller, world_, task_.fitness, trials.starts[s], seed,
-               records != nullptr, record);
-      outcomes_.push_back(record->outcome);
-      fitnesses_.push_back(record->outcome.fitness);
-    }
-  }
+  for (int s = 0; s < static_cast<int>(trials.starts.size()); ++s)
+    RunStart(controller, run_seed, generation, individual, s, records);
+  return CombineFitness(trials.combination, fitnesses_, &scratch_, trials.repeats);
+}
+
+double Evaluator::EvaluateTraining(Controller& controller, std::uint64_t run_seed,
+                                   std::uint64_t generation, std::uint64_t individual) {
+  const TrialSpec& trials = task_.trials;
+  if (trials.subset_starts <= 0) return Evaluate(controller, run_seed, generation, individual);
+  outcomes_.clear();
+  fitnesses_.clear();
+  trial_starts_.clear();
+  SubsetStarts(run_seed, generation, static_cast<int>(trials.starts.size()), trials.subset_starts,
+               &subset_);
+  for (int s : subset_) RunStart(controller, run_seed, generation, individual, s, nullptr);
   return CombineFitness(trials.combination, fitnesses_, &scratch_, trials.repeats);
 }
 

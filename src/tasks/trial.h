@@ -42,6 +42,10 @@ struct TrialSpec {
   int select_candidates = 0;
   /// Repeats of every start in that re-evaluation (combined by `combination`).
   int select_repeats = 10;
+  /// Starts drawn per generation for the evolution's fitness (Evaluator::EvaluateTraining):
+  /// every individual of a generation runs the same k starts, each with all its repeats;
+  /// 0 = every start. Everything else (re-selection, eval, transfer, studies) runs every start.
+  int subset_starts = 0;
   /// Number of trials: starts x repeats; trial index = start * repeats + repeat.
   int NumTrials() const { return static_cast<int>(starts.size()) * repeats; }
 };
@@ -79,6 +83,13 @@ struct TrialRecord {
 std::uint64_t TrialSeed(std::uint64_t run_seed, std::uint64_t generation, std::uint64_t individual,
                         std::uint64_t trial) noexcept;
 
+/// The starts of generation `generation`'s training subset: k of num_starts drawn without
+/// replacement by Rng::Derive(run_seed, {key, generation}) (a fixed key), in ascending order,
+/// into *starts (cleared first; no allocation once its capacity is num_starts). k <= 0 or
+/// k >= num_starts gives every start.
+void SubsetStarts(std::uint64_t run_seed, std::uint64_t generation, int num_starts, int k,
+                  std::vector<int>* starts);
+
 /// Runs one trial; fills record->outcome and, when record_points, record->points. Throws
 /// InputError from Backend::Reset for a bad start.
 void RunTrial(world::Backend& backend, Controller& controller, const world::WorldParams& world,
@@ -103,18 +114,33 @@ class Evaluator {
   double Evaluate(Controller& controller, std::uint64_t run_seed, std::uint64_t generation,
                   std::uint64_t individual, std::vector<TrialRecord>* records = nullptr);
 
+  /// The evolution's fitness: with trials.subset_starts = k > 0 only generation's subset of k
+  /// starts (SubsetStarts), each with all its repeats; trial t keeps its full-set index
+  /// (start x repeats + repeat) and seed TrialSeed(run_seed, generation, individual, t), and
+  /// trials.combination applies to the subset's trials. With k = 0 exactly Evaluate.
+  double EvaluateTraining(Controller& controller, std::uint64_t run_seed, std::uint64_t generation,
+                          std::uint64_t individual);
+
   /// The outcomes of the last Evaluate, one per trial.
   const std::vector<TrialOutcome>& outcomes() const { return outcomes_; }
+  /// The start index of each of the last evaluation's trials (parallel to outcomes()).
+  const std::vector<int>& trial_starts() const { return trial_starts_; }
   /// The backend.
   world::Backend& backend() { return backend_; }
 
  private:
+  // Runs start s's repeats with full-set trial indices; appends outcomes and fitnesses.
+  void RunStart(Controller& controller, std::uint64_t run_seed, std::uint64_t generation,
+                std::uint64_t individual, int s, std::vector<TrialRecord>* records);
+
   world::Backend& backend_;
   const world::WorldParams& world_;
   const TaskSpec& task_;
   std::vector<TrialOutcome> outcomes_;
   std::vector<double> fitnesses_;
   std::vector<double> scratch_;
+  std::vector<int> trial_starts_;
+  std::vector<int> subset_;
   TrialRecord record_;
 };
 

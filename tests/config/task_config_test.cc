@@ -69,6 +69,27 @@ TEST(TaskConfigTest, StartOutsideThePitchNamesFileLineAndKey) {
   ExpectErrorAt("trials:\n  steps: 200\n", 2, "starts");
 }
 
+TEST(TaskConfigTest, SubsetStartsIsReadAndRefusedAboveTheStartCount) {
+  const std::string starts = "  starts:\n    - {x_m: 0.1, y_m: 0.2}\n    - {x_m: 0.3, y_m: 0.2}\n";
+  ConfigReader r = ConfigReader::FromString("trials:\n  subset_starts: 2\n" + starts, "t.yaml");
+  ConfigReader t = r.Child("trials");
+  int steps = 200;
+  EXPECT_EQ(ReadTrialSpec(t, W(), &steps).subset_starts, 2);
+  ConfigReader d = ConfigReader::FromString("trials:\n" + starts, "t.yaml");
+  ConfigReader dt = d.Child("trials");
+  EXPECT_EQ(ReadTrialSpec(dt, W(), &steps).subset_starts, 0);
+  ExpectErrorAt("trials:\n  subset_starts: 3\n" + starts, 2, "subset_starts");
+  ExpectErrorAt("trials:\n  subset_starts: -1\n" + starts, 2, "subset_starts");
+  ConfigReader bad = ConfigReader::FromString("trials:\n  subset_starts: 3\n" + starts, "b.yaml");
+  try {
+    ConfigReader bt = bad.Child("trials");
+    ReadTrialSpec(bt, W(), &steps);
+    FAIL() << "subset_starts above the start count accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("trials.subset_starts"), std::string::npos) << e.what();
+  }
+}
+
 TEST(TaskConfigTest, FitnessSectionOverDefaults) {
   ConfigReader r = ConfigReader::FromString("fitness:\n  tau_m: 0.05\n  sectors: 12\n", "f.yaml");
   ConfigReader f = r.Child("fitness");

@@ -60,6 +60,46 @@ TEST(RobotExperimentTest, HandWrittenHomerScoresAndFitnessIsThreadIndependent) {
   EXPECT_NE(exp.Summary(homer, 0).find("6/6 trials reached the ball"), std::string::npos);
 }
 
+TEST(RobotExperimentTest, SubsetStartsOnlyInTheEvolutionsFitness) {
+  RobotTaskConfig config = HomingConfig();
+  config.task.trials.subset_starts = 1;
+  config.task.trials.select_candidates = 1;
+  config.task.trials.select_repeats = 1;
+  RobotExperiment exp(config, Fakes(0.2));
+  const gp::Individual homer = gp::ParseSexpr(
+      "(ROOT (GE ball 0.5) (GE ball ball) (GE ball ball) (GE ball ball) "
+      "(GE ball 0.5) (GE ball 0.5))",
+      *exp.primitives(), "homer");
+  // the re-test path runs every start; generation 0, individual 0 are its trial seeds
+  std::vector<TrialOutcome> outcomes;
+  exp.EvaluateRecorded(homer, 5, nullptr, &outcomes);
+  ASSERT_EQ(outcomes.size(), 6u);
+  // the evolution's fitness runs generation 0's one start, with the same trials and seeds
+  std::vector<int> subset;
+  SubsetStarts(5, 0, 3, 1, &subset);
+  ASSERT_EQ(subset.size(), 1u);
+  const int s = subset[0];
+  auto fit = exp.MakeFitness(1);
+  EXPECT_EQ(fit(homer, gp::EvalContext{5, 0, 0, 0}),
+            0.5 * (outcomes[s * 2].fitness + outcomes[s * 2 + 1].fitness));
+  // best-of-run re-selection evaluates every start: a run evolved on the subset, its best
+  // re-scored on all 3 starts x select_repeats with the selection seeds
+  gp::Evolution evo(exp.gp_params(), exp.primitives(), fit, nullptr, 5);
+  evo.Initialise();
+  while (!evo.Done()) evo.RunGeneration();
+  const gp::Individual best = exp.SelectBestOfRun(evo, 5);
+  EXPECT_TRUE(best.SameTrees(evo.Best()));
+  testing::FakeBackend backend(world::WorldParams{}, 0.2);
+  RobotTaskConfig every = config;
+  every.task.trials.subset_starts = 0;
+  every.task.trials.repeats = 1;
+  Evaluator evaluator(backend, every.world, every.task);
+  auto controller = exp.MakeController(std::make_shared<const gp::Individual>(evo.Best()));
+  EXPECT_EQ(best.fitness,
+            evaluator.Evaluate(*controller, 5, RobotExperiment::kSelectionGeneration, 0));
+  EXPECT_EQ(evaluator.outcomes().size(), 3u);
+}
+
 TEST(RobotExperimentTest, EvolvesOnFakeBackendReproduciblyAcrossThreads) {
   RobotExperiment a(HomingConfig(), Fakes(0.1));
   RobotExperiment b(HomingConfig(), Fakes(0.1));

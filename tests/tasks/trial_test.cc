@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "core/hash.h"
 #include "fake_backend.h"
 
@@ -180,6 +182,111 @@ TEST(TrialTest, NoisyRepeatsDifferButAreReproducible) {
   for (std::size_t i = 0; i < ea.outcomes().size(); ++i)
     any_diff |= ea.outcomes()[i].reach_step != eb.outcomes()[i].reach_step;
   EXPECT_TRUE(any_diff);
+}
+
+// Eight starts at different headings and places, so that their fitnesses differ.
+TaskSpec EightStartTask(int subset, Combination combination) {
+  TaskSpec t;
+  t.fitness.task = Task::kHoming;
+  t.fitness.steps = 200;
+  t.trials.repeats = 2;
+  t.trials.combination = combination;
+  t.trials.subset_starts = subset;
+  for (int i = 0; i < 8; ++i) {
+    world::TrialStart s;
+    s.robot = {0.12 + 0.06 * i, 0.15, 0.8 * i};
+    s.ball = {0.4, 0.45};
+    t.trials.starts.push_back(s);
+  }
+  return t;
+}
+
+TEST(TrialTest, SubsetStartsDrawsKDistinctStartsPerGenerationDeterministically) {
+  std::vector<int> a, b;
+  std::vector<std::vector<int>> seen;
+  for (std::uint64_t g = 0; g < 20; ++g) {
+    SubsetStarts(7, g, 8, 3, &a);
+    ASSERT_EQ(a.size(), 3u);
+    EXPECT_TRUE(std::is_sorted(a.begin(), a.end()));
+    EXPECT_EQ(std::adjacent_find(a.begin(), a.end()), a.end()) << "a start drawn twice";
+    EXPECT_GE(a.front(), 0);
+    EXPECT_LT(a.back(), 8);
+    SubsetStarts(7, g, 8, 3, &b);
+    EXPECT_EQ(a, b) << "not deterministic for a seed";
+    if (std::find(seen.begin(), seen.end(), a) == seen.end()) seen.push_back(a);
+  }
+  EXPECT_GE(seen.size(), 10u) << "the subsets hardly change between generations";
+  // every start drawn about equally often: 20 x 3 / 8 = 7.5 each
+  std::vector<int> count(8, 0);
+  for (std::uint64_t g = 0; g < 800; ++g) {
+    SubsetStarts(7, g, 8, 3, &a);
+    for (int s : a) ++count[s];
+  }
+  for (int c : count) EXPECT_NEAR(c, 300, 60);
+  // another run seed draws other subsets
+  int differ = 0;
+  for (std::uint64_t g = 0; g < 10; ++g) {
+    SubsetStarts(7, g, 8, 3, &a);
+    SubsetStarts(8, g, 8, 3, &b);
+    differ += a != b;
+  }
+  EXPECT_GE(differ, 5);
+  // 0 and k = every start give every start
+  SubsetStarts(7, 3, 8, 0, &a);
+  EXPECT_EQ(a, (std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7}));
+  SubsetStarts(7, 3, 8, 8, &a);
+  EXPECT_EQ(a, (std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7}));
+}
+
+TEST(TrialTest, TrainingSubsetIsTheGenerationsAndKeepsFullSetSeeds) {
+  world::WorldParams w;
+  FakeBackend backend(w, 0.3);
+  const TaskSpec sub = EightStartTask(3, Combination::kMeanOfMin);
+  const TaskSpec full = EightStartTask(0, Combination::kMeanOfMin);
+  Evaluator es(backend, w, sub), ef(backend, w, full);
+  SeekController c;
+  std::vector<int> expected, starts_of_first;
+  int differ = 0;
+  for (std::uint64_t g = 0; g < 6; ++g) {
+    SubsetStarts(11, g, 8, 3, &expected);
+    for (std::uint64_t ind : {0u, 4u, 9u}) {
+      const int resets = backend.resets();
+      const double f = es.EvaluateTraining(c, 11, g, ind);
+      EXPECT_EQ(backend.resets() - resets, 6) << "3 starts x 2 repeats";
+      ASSERT_EQ(es.trial_starts().size(), 6u);
+      for (int i = 0; i < 6; ++i) EXPECT_EQ(es.trial_starts()[i], expected[i / 2]);
+      // the same trials (full-set index and seed) as in the full evaluation, combined alone
+      ef.Evaluate(c, 11, g, ind);
+      std::vector<double> picked, scratch;
+      for (int s : expected)
+        for (int r = 0; r < 2; ++r) picked.push_back(ef.outcomes()[s * 2 + r].fitness);
+      EXPECT_EQ(f, CombineFitness(Combination::kMeanOfMin, picked, &scratch, 2));
+    }
+    if (g == 0) starts_of_first = expected;
+    differ += expected != starts_of_first;
+  }
+  EXPECT_GE(differ, 3) << "the subset should change between generations";
+}
+
+TEST(TrialTest, TrainingWithoutSubsetIsExactlyEvaluate) {
+  world::WorldParams w;
+  FakeBackend backend(w, 0.3);
+  for (Combination comb : {Combination::kMean, Combination::kMeanOfMin, Combination::kMedian}) {
+    const TaskSpec none = EightStartTask(0, comb);
+    const TaskSpec all = EightStartTask(8, comb);
+    Evaluator en(backend, w, none), ea(backend, w, all);
+    SeekController c;
+    const double f = en.Evaluate(c, 5, 2, 3);
+    EXPECT_EQ(en.EvaluateTraining(c, 5, 2, 3), f);
+    EXPECT_EQ(en.outcomes().size(), 16u);
+    EXPECT_EQ(ea.EvaluateTraining(c, 5, 2, 3), f);
+    // Evaluate ignores the subset: every start
+    EXPECT_EQ(ea.Evaluate(c, 5, 2, 3), f);
+    const TaskSpec two = EightStartTask(2, comb);
+    Evaluator e2(backend, w, two);
+    EXPECT_EQ(e2.Evaluate(c, 5, 2, 3), f);
+    EXPECT_EQ(e2.outcomes().size(), 16u);
+  }
 }
 
 TEST(TrialTest, GoldenHashOfRecordedTrials) {
