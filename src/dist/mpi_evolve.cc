@@ -206,6 +206,7 @@ int RunMpiEvolve(MpiSession& session, const MpiEvolveOptions& options) {
                                      options.threads == 1 ? "" : "s"),
                          manifest.generation);
   ThreadPool pool(options.threads);
+  experiment->SetRunSeed(run.seed);  // the islands' training subsets: the same on every rank
   gp::Evolution evo(params, experiment->primitives(), experiment->MakeFitness(options.threads),
                     &pool, IslandSeed(run.seed, rank));
   evo.SetInternalMigration(false);

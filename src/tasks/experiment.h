@@ -30,6 +30,10 @@ class Experiment {
   /// A fitness function for up to num_workers concurrent callers (per-worker state is indexed
   /// by EvalContext::worker, 0 <= worker < num_workers).
   virtual gp::FitnessFn MakeFitness(int num_workers) = 0;
+  /// The run seed, for what must be the same on every island of a run whose islands evolve
+  /// with their own seeds (MPI islands): the robot tasks draw their per-generation training
+  /// subsets from it. Call before MakeFitness; without it, EvalContext::seed is used.
+  virtual void SetRunSeed([[maybe_unused]] std::uint64_t run_seed) {}
   /// The best possible fitness (a run may stop when reached); +infinity when unbounded.
   virtual double MaxFitness() const = 0;
   /// A one-line human summary of an individual (e.g. "64/64 hits, 37 nodes"); noisy tasks judge

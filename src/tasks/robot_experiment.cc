@@ -104,9 +104,9 @@ gp::FitnessFn RobotExperiment::MakeFitness(int num_workers) {
   return [this](const gp::Individual& individual, const gp::EvalContext& ctx) {
     Worker& w = *workers_[ctx.worker];
     w.Point(&individual);
-    const double f = w.evaluator->EvaluateTraining(*w.controller, ctx.seed,
-                                                   static_cast<std::uint64_t>(ctx.generation),
-                                                   static_cast<std::uint64_t>(ctx.individual));
+    const double f = w.evaluator->EvaluateTraining(
+        *w.controller, ctx.seed, static_cast<std::uint64_t>(ctx.generation),
+        static_cast<std::uint64_t>(ctx.individual), run_seed_.value_or(ctx.seed));
     w.Point(nullptr);
     return f;
   };

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -69,6 +70,8 @@ class RobotExperiment final : public Experiment {
   const gp::GpParams& gp_params() const override { return config_.gp; }
   /// One backend, controller and evaluator per worker, created here.
   gp::FitnessFn MakeFitness(int num_workers) override;
+  /// The seed of the training subsets (trials.subset_starts) instead of EvalContext::seed.
+  void SetRunSeed(std::uint64_t run_seed) override { run_seed_ = run_seed; }
   /// T: every fitness function of chapter 8 lies in [0, T].
   double MaxFitness() const override { return config_.task.fitness.steps; }
   /// "homing: 24/24 trials reached the ball, mean 171.3 of 200".
@@ -107,6 +110,7 @@ class RobotExperiment final : public Experiment {
   TrajectoryFormatter formatter_;
   std::shared_ptr<const gp::PrimitiveSet> language_;
   std::vector<std::unique_ptr<Worker>> workers_;
+  std::optional<std::uint64_t> run_seed_;
 };
 
 /// "homing: 22/24 trials succeeded (reached the ball), mean 165.2 of T = 200".

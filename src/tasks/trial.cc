@@ -162,14 +162,15 @@ double Evaluator::Evaluate(Controller& controller, std::uint64_t run_seed, std::
 }
 
 double Evaluator::EvaluateTraining(Controller& controller, std::uint64_t run_seed,
-                                   std::uint64_t generation, std::uint64_t individual) {
+                                   std::uint64_t generation, std::uint64_t individual,
+                                   std::uint64_t subset_seed) {
   const TrialSpec& trials = task_.trials;
   if (trials.subset_starts <= 0) return Evaluate(controller, run_seed, generation, individual);
   outcomes_.clear();
   fitnesses_.clear();
   trial_starts_.clear();
-  SubsetStarts(run_seed, generation, static_cast<int>(trials.starts.size()), trials.subset_starts,
-               &subset_);
+  SubsetStarts(subset_seed, generation, static_cast<int>(trials.starts.size()),
+               trials.subset_starts, &subset_);
   for (int s : subset_) RunStart(controller, run_seed, generation, individual, s, nullptr);
   return CombineFitness(trials.combination, fitnesses_, &scratch_, trials.repeats);
 }

@@ -115,11 +115,12 @@ class Evaluator {
                   std::uint64_t individual, std::vector<TrialRecord>* records = nullptr);
 
   /// The evolution's fitness: with trials.subset_starts = k > 0 only generation's subset of k
-  /// starts (SubsetStarts), each with all its repeats; trial t keeps its full-set index
-  /// (start x repeats + repeat) and seed TrialSeed(run_seed, generation, individual, t), and
-  /// trials.combination applies to the subset's trials. With k = 0 exactly Evaluate.
+  /// starts (SubsetStarts(subset_seed, generation, ...)), each with all its repeats; trial t
+  /// keeps its full-set index (start x repeats + repeat) and seed TrialSeed(run_seed,
+  /// generation, individual, t), and trials.combination applies to the subset's trials. With
+  /// k = 0 exactly Evaluate (subset_seed unused).
   double EvaluateTraining(Controller& controller, std::uint64_t run_seed, std::uint64_t generation,
-                          std::uint64_t individual);
+                          std::uint64_t individual, std::uint64_t subset_seed);
 
   /// The outcomes of the last Evaluate, one per trial.
   const std::vector<TrialOutcome>& outcomes() const { return outcomes_; }

@@ -100,6 +100,42 @@ TEST(RobotExperimentTest, SubsetStartsOnlyInTheEvolutionsFitness) {
   EXPECT_EQ(evaluator.outcomes().size(), 3u);
 }
 
+TEST(RobotExperimentTest, SubsetIsDrawnFromTheRunSeedOnEveryIsland) {
+  // MPI islands evaluate with their own seeds (EvalContext::seed); SetRunSeed makes their
+  // training subsets those of the run seed, with the trial seeds still the island's
+  RobotTaskConfig config = HomingConfig();
+  config.task.trials.subset_starts = 1;
+  RobotExperiment exp(config, Fakes(0.2));
+  const gp::Individual homer = gp::ParseSexpr(
+      "(ROOT (GE ball 0.5) (GE ball ball) (GE ball ball) (GE ball ball) "
+      "(GE ball 0.5) (GE ball 0.5))",
+      *exp.primitives(), "homer");
+  exp.SetRunSeed(5);
+  auto fit = exp.MakeFitness(1);
+  testing::FakeBackend backend(world::WorldParams{}, 0.2);
+  RobotTaskConfig every = config;
+  every.task.trials.subset_starts = 0;
+  Evaluator evaluator(backend, every.world, every.task);
+  auto controller = exp.MakeController(std::make_shared<const gp::Individual>(homer));
+  std::vector<int> subset;
+  int differs_from_island_subset = 0;
+  for (int g = 0; g < 6; ++g) {
+    const auto gen = static_cast<std::uint64_t>(g);
+    SubsetStarts(5, gen, 3, 1, &subset);
+    const int s = subset[0];
+    for (std::uint64_t island_seed : {77u, 78u}) {
+      evaluator.Evaluate(*controller, island_seed, gen, 2);
+      const auto& o = evaluator.outcomes();
+      EXPECT_EQ(fit(homer, gp::EvalContext{island_seed, g, 2, 0}),
+                0.5 * (o[s * 2].fitness + o[s * 2 + 1].fitness));
+      std::vector<int> island;
+      SubsetStarts(island_seed, gen, 3, 1, &island);
+      differs_from_island_subset += island != subset;
+    }
+  }
+  EXPECT_GT(differs_from_island_subset, 0) << "the test cannot tell the seeds apart";
+}
+
 TEST(RobotExperimentTest, EvolvesOnFakeBackendReproduciblyAcrossThreads) {
   RobotExperiment a(HomingConfig(), Fakes(0.1));
   RobotExperiment b(HomingConfig(), Fakes(0.1));

@@ -251,7 +251,7 @@ TEST(TrialTest, TrainingSubsetIsTheGenerationsAndKeepsFullSetSeeds) {
     SubsetStarts(11, g, 8, 3, &expected);
     for (std::uint64_t ind : {0u, 4u, 9u}) {
       const int resets = backend.resets();
-      const double f = es.EvaluateTraining(c, 11, g, ind);
+      const double f = es.EvaluateTraining(c, 11, g, ind, 11);
       EXPECT_EQ(backend.resets() - resets, 6) << "3 starts x 2 repeats";
       ASSERT_EQ(es.trial_starts().size(), 6u);
       for (int i = 0; i < 6; ++i) EXPECT_EQ(es.trial_starts()[i], expected[i / 2]);
@@ -277,9 +277,9 @@ TEST(TrialTest, TrainingWithoutSubsetIsExactlyEvaluate) {
     Evaluator en(backend, w, none), ea(backend, w, all);
     SeekController c;
     const double f = en.Evaluate(c, 5, 2, 3);
-    EXPECT_EQ(en.EvaluateTraining(c, 5, 2, 3), f);
+    EXPECT_EQ(en.EvaluateTraining(c, 5, 2, 3, 5), f);
     EXPECT_EQ(en.outcomes().size(), 16u);
-    EXPECT_EQ(ea.EvaluateTraining(c, 5, 2, 3), f);
+    EXPECT_EQ(ea.EvaluateTraining(c, 5, 2, 3, 5), f);
     // Evaluate ignores the subset: every start
     EXPECT_EQ(ea.Evaluate(c, 5, 2, 3), f);
     const TaskSpec two = EightStartTask(2, comb);
