@@ -196,6 +196,9 @@ TrajectoryFile ParseJson(std::string_view text, const std::string& name) {
     int line = 1;
     for (std::size_t i = 0; i < e.byte && i < text.size(); ++i) line += text[i] == '\n';
     throw InputError(name, line, "", fmt::format("not valid JSON: {}", e.what()));
+  } catch (const nlohmann::json::exception& e) {
+    // a number too large for a double (out_of_range 406), of which the parser gives no position
+    throw InputError(name, 0, "", fmt::format("not valid JSON: {}", e.what()));
   }
   const auto fail = [&](std::string_view key, const std::string& what) -> TrajectoryFile {
     throw InputError(name, LineOf(text, fmt::format("\"{}\"", key)), std::string(key), what);

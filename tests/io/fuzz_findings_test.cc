@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "io/sensor_file.h"
+#include "io/trajectory_reader.h"
 
 namespace evoball::io {
 namespace {
@@ -28,6 +29,21 @@ TEST(SensorFileFuzzFindings, TaggedEmptyKeyIsAnInputErrorAtItsLine) {
     EXPECT_EQ(e.file(), "fuzz-finding.yaml");
     EXPECT_EQ(e.line(), 7);
     EXPECT_EQ(e.key(), "position");
+  }
+}
+
+// fuzz_trajectory: a JSON trajectory holding a number too large for a double threw
+// nlohmann::json's out_of_range (406, "number overflow") out of the reader, which caught only
+// its parse errors, instead of an InputError naming the file.
+TEST(TrajectoryFuzzFindings, NumberTooLargeForADoubleIsAnInputError) {
+  const std::string text =
+      "{\n \n \"cer\": 33333333333333000000000000E0000000000000053491973699054250e3_dis0,";
+  try {
+    (void)ParseTrajectory(text, "fuzz-finding.json");
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "fuzz-finding.json");
+    EXPECT_NE(std::string(e.what()).find("not valid JSON"), std::string::npos) << e.what();
   }
 }
 
