@@ -199,23 +199,29 @@ std::size_t Bracket(std::span<const world::Substep> s, double t, double* fractio
   return i;
 }
 
+// The pose a fraction f of the way from a to b (the heading along the shorter arc).
+Pose2 LerpRobot(const Pose2& a, const Pose2& b, double f) noexcept {
+  return {a.x + f * (b.x - a.x), a.y + f * (b.y - a.y),
+          WrapAngle(a.theta + f * WrapAngle(b.theta - a.theta))};
+}
+
+// The ball centre a fraction f of the way from a to b.
+Vec2 LerpBall(const Vec2& a, const Vec2& b, double f) noexcept { return a + f * (b - a); }
+
 }  // namespace
 
 Pose2 RobotAt(std::span<const world::Substep> s, double t_s) noexcept {
   double f = 0.0;
   const std::size_t i = Bracket(s, t_s, &f);
   if (s.size() == 1) return s[0].robot;
-  const Pose2& a = s[i].robot;
-  const Pose2& b = s[i + 1].robot;
-  return {a.x + f * (b.x - a.x), a.y + f * (b.y - a.y),
-          WrapAngle(a.theta + f * WrapAngle(b.theta - a.theta))};
+  return LerpRobot(s[i].robot, s[i + 1].robot, f);
 }
 
 Vec2 BallAt(std::span<const world::Substep> s, double t_s) noexcept {
   double f = 0.0;
   const std::size_t i = Bracket(s, t_s, &f);
   if (s.size() == 1) return s[0].ball;
-  return s[i].ball + f * (s[i + 1].ball - s[i].ball);
+  return LerpBall(s[i].ball, s[i + 1].ball, f);
 }
 
 void SubstepAt(std::span<const world::Substep> s, double t_s, std::size_t* from, Pose2* robot,
@@ -228,12 +234,8 @@ void SubstepAt(std::span<const world::Substep> s, double t_s, std::size_t* from,
   double f = 0.0;
   const std::size_t i = Bracket(s, t_s, &f, *from);
   *from = i;
-  // RobotAt's and BallAt's arithmetic
-  const Pose2& a = s[i].robot;
-  const Pose2& b = s[i + 1].robot;
-  *robot = {a.x + f * (b.x - a.x), a.y + f * (b.y - a.y),
-            WrapAngle(a.theta + f * WrapAngle(b.theta - a.theta))};
-  *ball = s[i].ball + f * (s[i + 1].ball - s[i].ball);
+  *robot = LerpRobot(s[i].robot, s[i + 1].robot, f);
+  *ball = LerpBall(s[i].ball, s[i + 1].ball, f);
 }
 
 double PatchFactor(const Lighting& lighting, const Vec2& point) noexcept {
